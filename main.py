@@ -1,0 +1,109 @@
+"""Command line: plan a world with the RRT and show or save the figure.
+
+    python main.py                          # the course's example, figure on screen
+    python main.py --save out.png           # ... saved instead
+    python main.py --world examples/forest.json --seed 3 --pr 0.05
+
+Without a display the figure is saved (default ``rrt_plan.png``) and the file named.
+A bad world file or bad planner input prints one line and exits with status 2.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+from typing import Sequence
+
+from world_files import COURSE_EXAMPLE, World, load_world
+
+DEFAULT_FIGURE = "rrt_plan.png"
+NON_INTERACTIVE_BACKENDS = {"agg", "pdf", "ps", "svg", "cairo", "template", "pgf"}
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(description="Plan a path for a disk robot among disk obstacles with an exact RRT.")
+    parser.add_argument("--world", metavar="FILE.json", help="world file (format of ../shared/scenarios); default: the course's example")
+    parser.add_argument("--seed", type=int, default=0, help="random seed (default 0; the same seed gives the same tree and path)")
+    parser.add_argument("--pr", type=float, default=0.1, help="goal-sampling probability in [0, 1] (default 0.1)")
+    parser.add_argument("--max-iterations", type=int, default=None, help="iteration limit (default: the planner's)")
+    parser.add_argument("--time-limit", type=float, default=None, help="time limit in seconds (default: the planner's)")
+    parser.add_argument("--save", metavar="FILE.png", help="save the figure there instead of showing it")
+    return parser
+
+
+def _fail(message: str) -> "NoReturn":  # noqa: F821
+    print(f"error: {message}", file=sys.stderr)
+    raise SystemExit(2)
+
+
+def _has_display() -> bool:
+    """Whether a figure window can be shown (a GUI backend and, on Linux, a display)."""
+    import matplotlib
+
+    backend = matplotlib.get_backend().lower()
+    if backend in NON_INTERACTIVE_BACKENDS or backend.startswith("module://matplotlib_inline"):
+        return False
+    if sys.platform.startswith("linux") and not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
+        return False
+    return True
+
+
+def format_path(path: Sequence[Sequence[float]]) -> str:
+    return " -> ".join(f"({x:.4f}, {y:.4f})" for x, y in path)
+
+
+def plan_world(world: World, args: argparse.Namespace):
+    """Build the planner for ``world`` from the options and run it; returns (planner, G, p)."""
+    from midterm import CircularMobileRobotPathPlanning
+
+    options = {"pr": args.pr, "seed": args.seed}
+    if args.max_iterations is not None:
+        options["max_iterations"] = args.max_iterations
+    if args.time_limit is not None:
+        options["time_limit"] = args.time_limit
+    planner = CircularMobileRobotPathPlanning(world.robot_radius, world.Xmax, world.Ymax, world.obstacles, **options)
+    G, p = planner.plan(world.qI, world.qG)
+    return planner, G, p
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    try:
+        world = load_world(args.world) if args.world else COURSE_EXAMPLE
+        planner, G, p = plan_world(world, args)
+    except (ValueError, TypeError) as error:
+        _fail(str(error))
+    result = planner.last_result
+    print(f"world {world.name}: {result.reason} after {result.iterations} iterations, {result.seconds:.3f} s, tree of {result.tree_size} vertices")
+    if p:
+        print(f"path ({len(p)} vertices, length {result.path_length:.4f}):")
+        print(format_path(p))
+    else:
+        print("no path")
+
+    import matplotlib
+
+    show = args.save is None and _has_display()
+    if not show:
+        matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from draw_cspace import draw_plan
+
+    fig, ax = plt.subplots(figsize=(8, 8 * world.Ymax / world.Xmax + 0.5))
+    title = f"{world.name}: RRT, seed {args.seed}, pr {args.pr:g}" + ("" if p else " (no path)")
+    draw_plan(ax, world.robot_radius, world.Xmax, world.Ymax, world.obstacles, world.qI, world.qG, G, p, title=title)
+    fig.tight_layout()
+    if show:
+        plt.show()
+    else:
+        target = args.save or DEFAULT_FIGURE
+        fig.savefig(target, dpi=120)
+        print(f"figure saved to {target}" + ("" if args.save else " (no display)"))
+    plt.close(fig)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

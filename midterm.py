@@ -1,0 +1,212 @@
+"""The course's problem class: path planning for a circular mobile robot.
+
+A disk robot of radius r in [0, Xmax] x [0, Ymax] among disk obstacles rotates in place
+and translates along its heading, so whether it collides depends on its centre only and
+the planner searches the positions
+
+    C_free^p = {(x, y) in [r, Xmax - r] x [r, Ymax - r] :
+                (x - x_o)^2 + (y - y_o)^2 > (r + r_o)^2 for every obstacle o}.
+
+Example (the course's)::
+
+    from midterm import CircularMobileRobotPathPlanning
+    planner = CircularMobileRobotPathPlanning(0.5, 6, 5, [(3.0, 1.5, 1.12), (2.5, 3.0, 0.5)])
+    G, p = planner.plan((1, 1), (5, 3))
+"""
+
+from __future__ import annotations
+
+import math
+from numbers import Integral, Real
+from typing import Any, Sequence
+
+import numpy as np
+
+from graph import Graph
+from obstacle import parse_circular_obstacles
+from planning import (
+    DiskCollisionChecker,
+    EuclideanDistanceComputator,
+    PlannerResult,
+    StraightEdgeCreator,
+    rrt,
+)
+
+__all__ = [
+    "CircularMobileRobotPathPlanning",
+    "DEFAULT_MAX_ITERATIONS",
+    "DEFAULT_TIME_LIMIT",
+]
+
+#: iteration limit of :meth:`CircularMobileRobotPathPlanning.plan` by default
+DEFAULT_MAX_ITERATIONS = 200_000
+#: time limit in seconds of :meth:`CircularMobileRobotPathPlanning.plan` by default
+DEFAULT_TIME_LIMIT = 10.0
+
+
+def _real(value: Any, what: str) -> float:
+    """``value`` as a float; TypeError unless it is a real number (bools excluded)."""
+    if isinstance(value, bool) or not isinstance(value, (Real, np.integer, np.floating)):
+        raise TypeError(f"{what} must be a real number, got {value!r}")
+    return float(value)
+
+
+def _finite(value: Any, what: str) -> float:
+    number = _real(value, what)
+    if not math.isfinite(number):
+        raise ValueError(f"{what} must be finite, got {value!r}")
+    return number
+
+
+class CircularMobileRobotPathPlanning:
+    """Plans collision-free centre paths for a disk robot among disk obstacles.
+
+    Args:
+        robot_radius: r >= 0, the robot's radius.
+        Xmax, Ymax: the workspace is [0, Xmax] x [0, Ymax]; each must exceed 2r.
+        circular_obstacles: a list of ``(x, y, r_o)`` tuples/lists or objects with
+            ``.x``, ``.y``, ``.r`` (mixed is fine). Obstacles may overlap each other or
+            lie partly or wholly outside the workspace.
+        pr: probability of sampling the goal in each RRT iteration, in [0, 1].
+        seed: an int for reproducible runs (every ``plan`` call with the same seed and
+            inputs returns the same tree and path), or None for fresh randomness.
+        max_iterations: iteration limit per ``plan`` call (None: no limit).
+        time_limit: seconds per ``plan`` call (None: no limit). At least one of the two
+            limits must be set, so that an unsolvable world cannot hang.
+        clearance: the margin kept from obstacles at stopping configurations (a length;
+            default ``1e-9 * max(Xmax, Ymax)``).
+        tol: nearest points closer than this to a vertex use the vertex, and motions
+            shorter than this are dropped (default ``1e-7 * max(Xmax, Ymax)``).
+
+    Raises:
+        TypeError, ValueError: for bad input, naming what is wrong.
+
+    After every :meth:`plan` call, ``last_result`` is a :class:`planning.PlannerResult`
+    (``solved``, ``reason``, ``iterations``, ``seconds``, ``tree_size``, ``path_length``).
+    """
+
+    def __init__(
+        self,
+        robot_radius: float,
+        Xmax: float,
+        Ymax: float,
+        circular_obstacles: Sequence[Any],
+        *,
+        pr: float = 0.1,
+        seed: int | None = None,
+        max_iterations: int | None = DEFAULT_MAX_ITERATIONS,
+        time_limit: float | None = DEFAULT_TIME_LIMIT,
+        clearance: float | None = None,
+        tol: float | None = None,
+    ):
+        self.robot_radius = _finite(robot_radius, "robot_radius")
+        if self.robot_radius < 0:
+            raise ValueError(f"robot_radius must be >= 0, got {robot_radius!r}")
+        self.Xmax = _finite(Xmax, "Xmax")
+        self.Ymax = _finite(Ymax, "Ymax")
+        for name, value in (("Xmax", self.Xmax), ("Ymax", self.Ymax)):
+            if value <= 2 * self.robot_radius:
+                raise ValueError(
+                    f"{name} = {value:g} must be larger than the robot's diameter 2r = {2 * self.robot_radius:g}, "
+                    f"or the robot does not fit in the workspace"
+                )
+        self.obstacles = parse_circular_obstacles(circular_obstacles)
+        self.pr = _finite(pr, "pr")
+        if not 0.0 <= self.pr <= 1.0:
+            raise ValueError(f"pr is a probability and must lie in [0, 1], got {pr!r}")
+        if seed is not None and (isinstance(seed, bool) or not isinstance(seed, Integral)):
+            raise TypeError(f"seed must be an int or None, got {seed!r}")
+        if seed is not None and seed < 0:
+            raise ValueError(f"seed must be non-negative, got {seed!r}")
+        self.seed = None if seed is None else int(seed)
+        if max_iterations is not None:
+            if isinstance(max_iterations, bool) or not isinstance(max_iterations, Integral):
+                raise TypeError(f"max_iterations must be an int or None, got {max_iterations!r}")
+            if max_iterations < 1:
+                raise ValueError(f"max_iterations must be at least 1, got {max_iterations!r}")
+            max_iterations = int(max_iterations)
+        if time_limit is not None:
+            time_limit = _real(time_limit, "time_limit")
+            if not time_limit > 0 or math.isnan(time_limit):
+                raise ValueError(f"time_limit must be positive seconds, got {time_limit!r}")
+            if math.isinf(time_limit):
+                time_limit = None
+        if max_iterations is None and time_limit is None:
+            raise ValueError("set max_iterations or time_limit (or both): without a limit an unsolvable world never returns")
+        self.max_iterations = max_iterations
+        self.time_limit = time_limit
+        scale = max(self.Xmax, self.Ymax)
+        self.clearance = 1e-9 * scale if clearance is None else _finite(clearance, "clearance")
+        if self.clearance < 0:
+            raise ValueError(f"clearance must be >= 0, got {clearance!r}")
+        self.tol = 1e-7 * scale if tol is None else _finite(tol, "tol")
+        if self.tol < 0:
+            raise ValueError(f"tol must be >= 0, got {tol!r}")
+        r = self.robot_radius
+        self.cspace = ((r, self.Xmax - r), (r, self.Ymax - r))
+        self.edge_creator = StraightEdgeCreator(0.1 * min(self.Xmax, self.Ymax) / 10)
+        self.distance_computator = EuclideanDistanceComputator()
+        self.collision_checker = DiskCollisionChecker(r, self.Xmax, self.Ymax, self.obstacles, self.clearance)
+        self.last_result: PlannerResult | None = None
+
+    # ----------------------------------------------------------------- checks
+    def _configuration(self, q: Any, name: str) -> tuple[float, ...]:
+        """Validate qI / qG: 2 or 3 finite numbers, position in the box and collision-free."""
+        if isinstance(q, (str, bytes)) or not hasattr(q, "__len__"):
+            raise TypeError(f"{name} must be (x, y) or (x, y, theta), got {q!r}")
+        if len(q) not in (2, 3):
+            raise ValueError(f"{name} must have 2 entries (x, y) or 3 (x, y, theta), got {len(q)}: {q!r}")
+        values = tuple(_finite(v, f"{name}[{i}]") for i, v in enumerate(q))
+        (xmin, xmax), (ymin, ymax) = self.cspace
+        for axis, value, low, high, size in (("x", values[0], xmin, xmax, self.Xmax), ("y", values[1], ymin, ymax, self.Ymax)):
+            if not low <= value <= high:
+                raise ValueError(
+                    f"{name} {axis} = {value:g} is outside [{low:g}, {high:g}]: a robot of radius "
+                    f"{self.robot_radius:g} centred there would leave the workspace [0, {size:g}]"
+                )
+        hit = self.collision_checker.colliding_obstacle(values)
+        if hit is not None:
+            ox, oy, orad = self.obstacles[hit]
+            distance = math.hypot(values[0] - ox, values[1] - oy)
+            raise ValueError(
+                f"{name} = ({values[0]:g}, {values[1]:g}) is in collision with obstacle {hit} "
+                f"(x={ox:g}, y={oy:g}, r={orad:g}): the centre is {distance:g} from it, "
+                f"not more than r + r_o = {self.robot_radius + orad:g}"
+            )
+        return values
+
+    # --------------------------------------------------------------- planning
+    def plan(self, qI: Sequence[float], qG: Sequence[float]) -> tuple[Graph, list[tuple[float, float]]]:
+        """Plan a collision-free path of centre positions from qI to qG.
+
+        Args:
+            qI, qG: ``(x, y)`` or ``(x, y, theta)``; only the positions are planned.
+
+        Returns:
+            ``(G, p)``: the search tree (``G.draw(ax)`` draws it) and the path as a list
+            of ``(x, y)`` tuples of floats with ``p[0]`` = qI's position and ``p[-1]`` =
+            qG's, exactly; every straight segment of p is collision-free (exact check).
+            No path within the limits: ``(G, [])``; ``last_result`` says why.
+
+        Raises:
+            TypeError, ValueError: qI or qG malformed, outside the box or in collision.
+        """
+        start = self._configuration(qI, "qI")
+        goal = self._configuration(qG, "qG")
+        rng = np.random.default_rng(self.seed)
+        tree, root, goal_vertex, result = rrt(
+            self.cspace,
+            start,
+            goal,
+            self.edge_creator,
+            self.distance_computator,
+            self.collision_checker,
+            pG=self.pr,
+            numIt=self.max_iterations,
+            tol=self.tol,
+            rng=rng,
+            time_limit=self.time_limit,
+        )
+        path = tree.get_path(root, goal_vertex) if goal_vertex is not None else []
+        self.last_result = result
+        return tree, path

@@ -1,0 +1,353 @@
+"""Obstacle shapes, the workspace boundary and the C-space obstacle set.
+
+A disk robot of radius r collides with a disk obstacle (x_o, y_o, r_o) exactly when its
+centre lies in the closed disk of radius r + r_o around (x_o, y_o): the C-space obstacle.
+:class:`DiskObstacleSet` holds all C-space obstacles as numpy arrays so that one call
+answers a question about a point or a segment against every obstacle at once, and, for
+many obstacles, a uniform grid limits each segment query to the obstacles near it.
+"""
+
+from __future__ import annotations
+
+import math
+from numbers import Real
+from typing import Any, Iterable, Sequence
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from geometry import first_contact, grid_cells_on_segment, point_segment_distance_sq
+
+__all__ = [
+    "Obstacle",
+    "CircularObstacle",
+    "WorldBoundary2D",
+    "construct_cspace_obstacle",
+    "parse_circular_obstacles",
+    "DiskObstacleSet",
+]
+
+
+class Obstacle:
+    """Interface of an obstacle: a set of states that ``contain`` answers for."""
+
+    def contain(self, s: Sequence[float]) -> bool:
+        """Return whether state ``s`` lies in the obstacle."""
+        raise NotImplementedError
+
+    def get_boundary(self) -> list[tuple[float, float]]:
+        """Return points on the obstacle's boundary, for plotting."""
+        raise NotImplementedError
+
+
+class CircularObstacle(Obstacle):
+    """The closed disk of radius ``r`` centred at (``x``, ``y``).
+
+    Closed because touching an obstacle counts as a collision: ``contain`` is True on the
+    boundary circle too.
+    """
+
+    def __init__(self, x: float, y: float, r: float):
+        self.x = float(x)
+        self.y = float(y)
+        self.r = float(r)
+
+    def contain(self, s: Sequence[float]) -> bool:
+        """Whether the point (s[0], s[1]) lies in the closed disk."""
+        dx = float(s[0]) - self.x
+        dy = float(s[1]) - self.y
+        return dx * dx + dy * dy <= self.r * self.r
+
+    def get_boundary(self, num_points: int = 64) -> list[tuple[float, float]]:
+        """``num_points + 1`` points around the circle, the first repeated at the end."""
+        theta = np.linspace(0.0, 2.0 * math.pi, num_points + 1)
+        xs = self.x + self.r * np.cos(theta)
+        ys = self.y + self.r * np.sin(theta)
+        return list(zip(xs.tolist(), ys.tolist()))
+
+    def __repr__(self) -> str:
+        return f"CircularObstacle(x={self.x!r}, y={self.y!r}, r={self.r!r})"
+
+
+class WorldBoundary2D(Obstacle):
+    """Everything outside the rectangle [xmin, xmax] x [ymin, ymax] (its boundary is free).
+
+    For a disk robot of radius r in the workspace [0, Xmax] x [0, Ymax] the C-space
+    boundary is ``WorldBoundary2D((r, Xmax - r), (r, Ymax - r))``: the centre may touch it.
+    """
+
+    def __init__(self, xlim: Sequence[float], ylim: Sequence[float]):
+        self.xmin, self.xmax = float(xlim[0]), float(xlim[1])
+        self.ymin, self.ymax = float(ylim[0]), float(ylim[1])
+
+    def contain(self, s: Sequence[float]) -> bool:
+        """Whether (s[0], s[1]) lies outside the closed rectangle."""
+        x, y = float(s[0]), float(s[1])
+        return not (self.xmin <= x <= self.xmax and self.ymin <= y <= self.ymax)
+
+    def get_boundary(self) -> list[tuple[float, float]]:
+        """The rectangle's corners, closed."""
+        return [
+            (self.xmin, self.ymin),
+            (self.xmax, self.ymin),
+            (self.xmax, self.ymax),
+            (self.xmin, self.ymax),
+            (self.xmin, self.ymin),
+        ]
+
+
+def construct_cspace_obstacle(obstacle: CircularObstacle, robot_radius: float) -> CircularObstacle:
+    """The C-space obstacle of a disk robot: the obstacle grown by the robot's radius."""
+    return CircularObstacle(obstacle.x, obstacle.y, obstacle.r + robot_radius)
+
+
+def _finite_number(value: Any) -> float | None:
+    """``value`` as a float if it is a real, finite number (bools excluded), else None."""
+    if isinstance(value, bool) or not isinstance(value, (Real, np.integer, np.floating)):
+        return None
+    f = float(value)
+    return f if math.isfinite(f) else None
+
+
+def parse_circular_obstacles(circular_obstacles: Iterable[Any]) -> np.ndarray:
+    """Read obstacles given as ``(x, y, r)`` sequences or objects with ``.x``, ``.y``, ``.r``.
+
+    Both forms may be mixed. Obstacles may lie outside the workspace or overlap.
+
+    Returns:
+        Array of shape (n, 3) with rows (x, y, r).
+
+    Raises:
+        TypeError: the container is not iterable, or an item is neither form, or a
+            coordinate is not a real number; the message names the item's index.
+        ValueError: a coordinate is not finite or a radius is not positive.
+    """
+    if isinstance(circular_obstacles, (str, bytes)) or not isinstance(circular_obstacles, Iterable):
+        raise TypeError(
+            f"circular_obstacles must be a list of (x, y, r) or objects with .x .y .r, "
+            f"got {type(circular_obstacles).__name__}"
+        )
+    rows = []
+    for index, item in enumerate(circular_obstacles):
+        if all(hasattr(item, name) for name in ("x", "y", "r")):
+            values = (item.x, item.y, item.r)
+        elif isinstance(item, (Sequence, np.ndarray)) and not isinstance(item, (str, bytes)):
+            if len(item) != 3:
+                raise TypeError(f"obstacle {index} must have 3 numbers (x, y, r), got {len(item)}: {item!r}")
+            values = tuple(item)
+        else:
+            raise TypeError(
+                f"obstacle {index} must be (x, y, r) or have attributes .x .y .r, got {type(item).__name__}: {item!r}"
+            )
+        parsed = []
+        for name, value in zip(("x", "y", "r"), values):
+            number = _finite_number(value)
+            if number is None:
+                if isinstance(value, bool) or not isinstance(value, (Real, np.integer, np.floating)):
+                    raise TypeError(f"obstacle {index}: {name} must be a real number, got {value!r}")
+                raise ValueError(f"obstacle {index}: {name} must be finite, got {value!r}")
+            parsed.append(number)
+        if parsed[2] <= 0.0:
+            raise ValueError(f"obstacle {index}: radius must be positive, got {parsed[2]!r}")
+        rows.append(parsed)
+    return np.array(rows, dtype=float).reshape(-1, 3)
+
+
+class DiskObstacleSet:
+    """All C-space obstacles as closed disks, held in arrays for vectorised queries.
+
+    A point collides with disk i iff its distance to ``centres[i]`` is <= ``radii[i]``.
+    Segment queries take the segment inside the box ``bounds`` (the planner never makes
+    others), which lets obstacles that cannot reach the box be dropped and the grid cover
+    only the box.
+
+    For queries that build a plan, every disk is also padded by ``padding`` (a small
+    length): the planner stops short of the padded disk so that each stopping
+    configuration keeps a clearance of at least ``padding`` from every obstacle, far
+    above floating-point rounding.
+
+    Attributes:
+        centres: (n, 2) disk centres of the obstacles that can reach the box.
+        radii: (n,) their radii (obstacle radius + robot radius).
+        source_index: (n,) index of each disk in the caller's obstacle list.
+    """
+
+    #: below this many disks a query tests all of them; above, a uniform grid is used
+    GRID_THRESHOLD = 48
+
+    def __init__(
+        self,
+        centres: ArrayLike,
+        radii: ArrayLike,
+        bounds: tuple[tuple[float, float], tuple[float, float]],
+        padding: float = 0.0,
+    ):
+        centres = np.asarray(centres, dtype=float).reshape(-1, 2)
+        radii = np.asarray(radii, dtype=float).reshape(-1)
+        (xmin, xmax), (ymin, ymax) = bounds
+        self.bounds = ((float(xmin), float(xmax)), (float(ymin), float(ymax)))
+        self.padding = float(padding)
+        # Disks farther than their padded radius from the box never touch a segment in it.
+        gap_x = np.maximum(np.maximum(xmin - centres[:, 0], centres[:, 0] - xmax), 0.0)
+        gap_y = np.maximum(np.maximum(ymin - centres[:, 1], centres[:, 1] - ymax), 0.0)
+        keep = gap_x * gap_x + gap_y * gap_y <= (radii + self.padding) ** 2
+        self.source_index = np.flatnonzero(keep)
+        self.centres = np.ascontiguousarray(centres[keep])
+        self.radii = radii[keep].copy()
+        self.radii_sq = self.radii**2
+        self.padded_radii = self.radii + self.padding
+        self._grid = _ObstacleGrid(self) if len(self.radii) > self.GRID_THRESHOLD else None
+
+    @classmethod
+    def from_obstacles(
+        cls, obstacles: np.ndarray, robot_radius: float, xmax: float, ymax: float, padding: float = 0.0
+    ) -> "DiskObstacleSet":
+        """The C-space obstacle set of a robot of ``robot_radius`` in [0, xmax] x [0, ymax].
+
+        ``obstacles`` is an (n, 3) array of workspace disks (x, y, r), as returned by
+        :func:`parse_circular_obstacles`.
+        """
+        obstacles = np.asarray(obstacles, dtype=float).reshape(-1, 3)
+        bounds = ((robot_radius, xmax - robot_radius), (robot_radius, ymax - robot_radius))
+        return cls(obstacles[:, :2], obstacles[:, 2] + robot_radius, bounds, padding)
+
+    def __len__(self) -> int:
+        return len(self.radii)
+
+    # ------------------------------------------------------------------ points
+    def colliding_obstacle(self, p: Sequence[float]) -> int | None:
+        """Index (into the caller's list) of the first disk containing point p, else None."""
+        diff = self.centres - np.asarray(p, dtype=float)[:2]
+        hits = np.flatnonzero(np.einsum("ij,ij->i", diff, diff) <= self.radii_sq)
+        return int(self.source_index[hits[0]]) if len(hits) else None
+
+    def points_in_collision(self, points: ArrayLike) -> np.ndarray:
+        """For points of shape (m, 2), a bool array (m,): True where a disk contains the point."""
+        points = np.asarray(points, dtype=float).reshape(-1, 2)
+        hit = np.zeros(len(points), dtype=bool)
+        # Chunks keep the (chunk, n) temporaries small for big inputs.
+        for start in range(0, len(points) if len(self) else 0, 4096):
+            diff = points[start : start + 4096, None, :] - self.centres[None, :, :]
+            dist_sq = np.einsum("ijk,ijk->ij", diff, diff)
+            hit[start : start + 4096] = np.any(dist_sq <= self.radii_sq[None, :], axis=1)
+        return hit
+
+    # ---------------------------------------------------------------- segments
+    def near_segment(self, a: Sequence[float], b: Sequence[float]) -> np.ndarray | slice:
+        """Indices of the disks that can come within padded distance of segment a-b.
+
+        A superset (it may repeat disks): every disk of every grid cell the segment
+        crosses, or all disks (a full slice) when the set is too small for a grid.
+        """
+        if self._grid is None:
+            return slice(None)
+        return self._grid.candidates(float(a[0]), float(a[1]), float(b[0]), float(b[1]))
+
+    def segment_clearance_sq(self, a: Sequence[float], b: Sequence[float]) -> np.ndarray:
+        """Squared distance from the closed segment a-b to each nearby centre, minus R^2.
+
+        Positive everywhere iff the segment is collision-free. The array runs over the
+        disks of :meth:`near_segment`.
+        """
+        near = self.near_segment(a, b)
+        return point_segment_distance_sq(self.centres[near], a, b) - self.radii_sq[near]
+
+    def segment_free(self, a: Sequence[float], b: Sequence[float]) -> bool:
+        """Whether every point of the closed segment a-b is outside every disk (exact)."""
+        clearance = self.segment_clearance_sq(a, b)
+        return bool(clearance.size == 0 or clearance.min() > 0.0)
+
+    def first_contact(self, a: Sequence[float], b: Sequence[float]) -> float | None:
+        """Smallest t in [0, 1] at which a + t (b - a) enters a disk (unpadded), else None."""
+        near = self.near_segment(a, b)
+        t = first_contact(a, b, self.centres[near], self.radii[near])
+        t_min = float(t.min()) if t.size else math.inf
+        return t_min if t_min <= 1.0 else None
+
+    def stopping_parameter(self, a: np.ndarray, b: np.ndarray) -> float:
+        """How far along a-b the planner may go: 1.0 if all of it, else t in [0, 1).
+
+        ``a`` and ``b`` are arrays of shape (2,). The motion stops where it would enter a
+        padded disk, so every point it passes keeps at least ``padding`` from every
+        obstacle, with two exceptions that keep configurations near an obstacle usable: a
+        motion may leave a padded disk it starts in, and may end at a point ``b`` inside
+        padded disks provided the whole segment clears them unpadded (so a goal within
+        ``padding`` of an obstacle stays reachable). ``a`` must itself be collision-free.
+
+        Returns 1.0 exactly when the whole closed segment may be driven; the planner then
+        adds ``b`` itself.
+        """
+        near = self.near_segment(a, b)
+        centres = self.centres[near]
+        t = first_contact(a, b, centres, self.padded_radii[near])
+        hit = np.flatnonzero(t <= 1.0)
+        if hit.size == 0:
+            return 1.0
+        # Ending inside the padded disks it enters is allowed if it clears them unpadded;
+        # otherwise the motion stops at the first padded entry, such disks included.
+        hit_centres = centres[hit]
+        end_offset = hit_centres - b
+        padded_sq = self.padded_radii[near][hit] ** 2
+        if np.all(np.einsum("ij,ij->i", end_offset, end_offset) < padded_sq) and np.all(
+            point_segment_distance_sq(hit_centres, a, b) > self.radii_sq[near][hit]
+        ):
+            return 1.0
+        return float(t[hit].min())
+
+
+class _ObstacleGrid:
+    """Uniform grid over the box; each cell lists the disks whose padded bounding box meets it.
+
+    Stored as CSR arrays (``starts``, ``items``) so that gathering the disks of many
+    cells is a handful of numpy calls. A segment's candidates are the disks of every cell
+    it crosses: a superset of the disks within padded distance of it, so tests on the
+    candidates stay exact.
+    """
+
+    MAX_CELLS = 1 << 20
+
+    def __init__(self, obstacles: DiskObstacleSet):
+        (xmin, xmax), (ymin, ymax) = obstacles.bounds
+        n = len(obstacles)
+        width = max(xmax - xmin, 1e-12)
+        height = max(ymax - ymin, 1e-12)
+        reach = obstacles.radii + obstacles.padding
+        # About one obstacle per cell, but never cells much smaller than an obstacle.
+        cell = max(math.sqrt(width * height / n), float(np.median(reach)))
+        cell = max(cell, math.sqrt(width * height / self.MAX_CELLS))
+        self.cell = cell
+        self.x0, self.y0 = xmin, ymin
+        self.nx = max(1, int(math.ceil(width / cell)))
+        self.ny = max(1, int(math.ceil(height / cell)))
+        reach = reach + 1e-7 * cell  # absorbs rounding in the cell arithmetic
+        ix0 = np.clip(np.floor((obstacles.centres[:, 0] - reach - xmin) / cell), 0, self.nx - 1).astype(np.int64)
+        ix1 = np.clip(np.floor((obstacles.centres[:, 0] + reach - xmin) / cell), 0, self.nx - 1).astype(np.int64)
+        iy0 = np.clip(np.floor((obstacles.centres[:, 1] - reach - ymin) / cell), 0, self.ny - 1).astype(np.int64)
+        iy1 = np.clip(np.floor((obstacles.centres[:, 1] + reach - ymin) / cell), 0, self.ny - 1).astype(np.int64)
+        spans_x = ix1 - ix0 + 1
+        spans_y = iy1 - iy0 + 1
+        counts = spans_x * spans_y
+        owner = np.repeat(np.arange(n), counts)
+        # Position of each registration inside its obstacle's block of cells.
+        offset = np.arange(counts.sum()) - np.repeat(np.cumsum(counts) - counts, counts)
+        cell_x = ix0[owner] + offset % spans_x[owner]
+        cell_y = iy0[owner] + offset // spans_x[owner]
+        cell_id = cell_y * self.nx + cell_x
+        order = np.argsort(cell_id, kind="stable")
+        self.items = owner[order]
+        self.starts = np.searchsorted(cell_id[order], np.arange(self.nx * self.ny + 1))
+        self.counts = np.diff(self.starts)
+
+    def candidates(self, ax: float, ay: float, bx: float, by: float) -> np.ndarray:
+        """Indices of the disks listed in the cells the segment passes through (may repeat)."""
+        cells = grid_cells_on_segment((ax, ay), (bx, by), (self.x0, self.y0), self.cell, (self.nx, self.ny))
+        if cells.size == 1:
+            c = cells[0]
+            return self.items[self.starts[c] : self.starts[c + 1]]
+        counts = self.counts[cells]
+        total = int(counts.sum())
+        if total == 0:
+            return self.items[:0]
+        # CSR gather without a Python loop: item positions start[c] .. start[c] + count[c].
+        first = np.repeat(self.starts[cells] - (np.cumsum(counts) - counts), counts)
+        return self.items[first + np.arange(total)]

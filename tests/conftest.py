@@ -1,0 +1,8 @@
+"""Put the project root first on sys.path, as `python main.py` and graders do."""
+
+import os
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+if ROOT not in sys.path:
+    sys.path.insert(0, ROOT)
