@@ -50,7 +50,8 @@ def _has_display() -> bool:
 
 
 def format_path(path: Sequence[Sequence[float]]) -> str:
-    return " -> ".join(f"({x:.4f}, {y:.4f})" for x, y in path)
+    """The path as ``(x, y) -> (x, y) ...`` with every float in full (round-trip) precision."""
+    return " -> ".join(f"({x!r}, {y!r})" for x, y in path)
 
 
 def plan_world(world: World, args: argparse.Namespace):
