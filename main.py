@@ -3,6 +3,7 @@
     python main.py                          # the course's example, figure on screen
     python main.py --save out.png           # ... saved instead
     python main.py --world examples/forest.json --seed 3 --pr 0.05
+    python main.py --two-robots --animate swap.gif   # two robots on a grid (multirobot.py)
 
 Without a display the figure is saved (default ``rrt_plan.png``) and the file named.
 A bad world file or bad planner input prints one line and exits with status 2.
@@ -29,6 +30,11 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--max-iterations", type=int, default=None, help="iteration limit (default: the planner's)")
     parser.add_argument("--time-limit", type=float, default=None, help="time limit in seconds (default: the planner's)")
     parser.add_argument("--save", metavar="FILE.png", help="save the figure there instead of showing it")
+    parser.add_argument("--two-robots", action="store_true", help="plan the two-robot grid example instead (see README)")
+    parser.add_argument("--animate", metavar="FILE.gif", help="also write an animation (with --two-robots: of the two robots)")
+    from multirobot import add_cli_arguments
+
+    add_cli_arguments(parser)
     return parser
 
 
@@ -70,6 +76,10 @@ def plan_world(world: World, args: argparse.Namespace):
 
 def main(argv: Sequence[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
+    if args.two_robots:
+        from multirobot import run_demo
+
+        return run_demo(args, show=args.save is None and _has_display())
     try:
         world = load_world(args.world) if args.world else COURSE_EXAMPLE
         planner, G, p = plan_world(world, args)

@@ -1,0 +1,815 @@
+"""Two disk robots on a grid: coordinated planning with continuous collision checks.
+
+Two disk robots b_1 and b_2 of radius r share the workspace [0, Xmax] x [0, Ymax]
+among disk obstacles (x_o, y_o, r_o). They must reach their goals without touching an
+obstacle, the walls or each other at any moment of the motion, not only at grid points.
+
+- C_2 = R^2 x R^2, a joint configuration (x_1, y_1, x_2, y_2).
+- C_free,2: both positions in [r, Xmax - r] x [r, Ymax - r], each more than r + r_o from
+  every obstacle centre, and (x_1 - x_2)^2 + (y_1 - y_2)^2 > 4 r^2.
+- Grid W = {(i dx, j dy)} inside the workspace; the state space X is the joint grid
+  states in C_free,2. Each robot moves by one of U = {(0, dy), (0, -dy), (-dx, 0),
+  (dx, 0)} (and (0, 0) with ``allow_wait=True``, but not both robots at once), so a
+  joint action is one move per robot: 16 joint actions, 24 with waiting. f adds the
+  moves; U(x) keeps the joint actions whose result is in X and whose motion is free:
+  each robot's segment is farther than r + r_o from every obstacle centre (D_pls), and
+  the two robots stay apart: ``check="segments"`` demands that the two segments are
+  farther than 2r apart (D_lsls > 2r, sufficient whatever the timing), ``check="timed"``
+  that min over t in [0, 1] of |p_1(t) - p_2(t)| > 2r for simultaneous constant-speed
+  moves (exact for that timing; admits more plans). The box is convex, so the walls
+  need only the endpoints.
+
+Example::
+
+    from multirobot import TwoRobotGridPlanning
+    planner = TwoRobotGridPlanning(0.4, 6, 4, [(3.0, 2.0, 0.5)], 1.0, 1.0)
+    plan = planner.plan((1, 1), (5, 3), (5, 3), (1, 1))   # swap the two robots
+    # plan[k] = (x1, y1, x2, y2) floats; planner.last_result.expanded, .seconds, ...
+
+Geometry comes from :mod:`geometry` (``point_segment_distance``,
+``segment_segment_distance``, ``timed_min_distance``), the search frontier from the
+project's ``queue.py`` through ``graph.frontiers``. matplotlib is imported only inside
+the drawing functions.
+"""
+
+from __future__ import annotations
+
+import math
+import sys
+import time
+from dataclasses import dataclass
+from decimal import Decimal
+from numbers import Real
+from typing import Any, Callable, Sequence
+
+import numpy as np
+
+from geometry import point_segment_distance, segment_segment_distance, timed_min_distance
+from graph import frontiers
+from obstacle import parse_circular_obstacles
+
+__all__ = [
+    "TwoRobotGridPlanning",
+    "TwoRobotResult",
+    "TwoRobotExample",
+    "COOPERATIVE_EXAMPLE",
+    "cooperative_example_obstacles",
+    "format_joint_plan",
+    "draw_two_robot_plan",
+    "draw_two_robot_snapshot",
+    "interaction_steps",
+    "two_robot_figure",
+    "animate_two_robot_plan",
+    "add_cli_arguments",
+    "run_demo",
+    "MAX_GRID_POINTS",
+]
+
+#: the single-robot moves U in the issue's order, then the wait; as grid steps (di, dj)
+_MOVE_STEPS = ((0, 1), (0, -1), (-1, 0), (1, 0), (0, 0))
+_WAIT = 4
+#: codes of the robot-robot table: the joint action is allowed, forbidden, or too close
+#: to the threshold 2r to decide from grid offsets (then decided on the real coordinates)
+_FREE, _CONFLICT, _BORDERLINE = 0, 1, 2
+#: largest grid (points per robot) a planner accepts; the joint space is its square
+MAX_GRID_POINTS = 1_000_000
+_CHECKS = ("segments", "timed")
+_SEARCHES = ("astar", "bfs")
+
+
+def _real(value: Any, what: str) -> float:
+    """``value`` as a finite float; TypeError unless a real number (bools excluded)."""
+    if isinstance(value, bool) or not isinstance(value, (Real, np.integer, np.floating)):
+        raise TypeError(f"{what} must be a real number, got {value!r}")
+    number = float(value)
+    if not math.isfinite(number):
+        raise ValueError(f"{what} must be finite, got {value!r}")
+    return number
+
+
+def _grid_coordinates(step: float, count: int) -> list[float]:
+    """Coordinates k * step for k < count, computed in decimal from step's shortest repr,
+    so that a 0.1 grid has the coordinate 0.7 (what users type), not 0.7000000000000001."""
+    decimal_step = Decimal(repr(step))
+    return [float(decimal_step * k) for k in range(count)]
+
+
+@dataclass
+class TwoRobotResult:
+    """What one :meth:`TwoRobotGridPlanning.plan` call did.
+
+    Attributes:
+        solved: whether a plan was found.
+        reason: a sentence: how many steps, or why there is no plan.
+        expanded: joint states taken off the frontier and expanded (the goal is not counted).
+        generated: joint states inserted into the frontier (the start included).
+        seconds: wall-clock time of the call (the search; precomputation happens in __init__).
+        steps: joint actions in the plan (None when unsolved).
+        search: ``"astar"`` or ``"bfs"``.
+        check: ``"segments"`` or ``"timed"``.
+        allow_wait: whether a robot could stay put.
+    """
+
+    solved: bool
+    reason: str
+    expanded: int
+    generated: int
+    seconds: float
+    steps: int | None
+    search: str
+    check: str
+    allow_wait: bool
+
+
+class TwoRobotGridPlanning:
+    """Fewest-step joint plans for two disk robots of radius r on a grid.
+
+    Args:
+        robot_radius: r >= 0, both robots' radius (a length).
+        Xmax, Ymax: the workspace [0, Xmax] x [0, Ymax]; each must exceed 2r.
+        circular_obstacles: ``(x, y, r_o)`` tuples/lists or objects with ``.x .y .r``.
+        dx, dy: grid spacing (> 0); the grid points are (i dx, j dy) in the workspace.
+        allow_wait: whether one robot may stay put, (0, 0), while the other moves.
+        check: ``"segments"`` (D_lsls > 2r, the default) or ``"timed"`` (min over t of
+            |p_1(t) - p_2(t)| > 2r for simultaneous constant-speed moves).
+        search: ``"astar"`` (the default; heuristic: the larger of the two robots' grid
+            distances |di| + |dj| to their goals, admissible and consistent also with
+            waiting) or ``"bfs"``. Both return fewest-step plans.
+        max_expansions: stop a search after this many expansions (None: no limit; the
+            joint space is finite, so the search always ends).
+
+    Raises:
+        TypeError, ValueError: for bad input, naming what is wrong.
+
+    What depends on one robot only (free grid points, obstacle-free single moves) and the
+    robot-robot verdict for every pair of moves at every nearby grid offset are computed
+    once here, vectorised; a search step then only looks up tables.
+    """
+
+    def __init__(
+        self,
+        robot_radius: float,
+        Xmax: float,
+        Ymax: float,
+        circular_obstacles: Sequence[Any],
+        dx: float,
+        dy: float,
+        *,
+        allow_wait: bool = False,
+        check: str = "segments",
+        search: str = "astar",
+        max_expansions: int | None = None,
+    ):
+        self.robot_radius = _real(robot_radius, "robot_radius")
+        if self.robot_radius < 0:
+            raise ValueError(f"robot_radius must be >= 0, got {robot_radius!r}")
+        self.Xmax = _real(Xmax, "Xmax")
+        self.Ymax = _real(Ymax, "Ymax")
+        for name, value in (("Xmax", self.Xmax), ("Ymax", self.Ymax)):
+            if value <= 2 * self.robot_radius:
+                raise ValueError(
+                    f"{name} = {value:g} must be larger than the robot's diameter 2r = {2 * self.robot_radius:g}"
+                )
+        self.obstacles = parse_circular_obstacles(circular_obstacles)
+        self.dx = _real(dx, "dx")
+        self.dy = _real(dy, "dy")
+        for name, value, size in (("dx", self.dx, self.Xmax), ("dy", self.dy, self.Ymax)):
+            if value <= 0:
+                raise ValueError(f"{name} must be positive, got {value!r}")
+        if not isinstance(allow_wait, (bool, np.bool_)):
+            raise TypeError(f"allow_wait must be True or False, got {allow_wait!r}")
+        self.allow_wait = bool(allow_wait)
+        if not isinstance(check, str) or check not in _CHECKS:
+            raise ValueError(f"check must be 'segments' or 'timed', got {check!r}")
+        self.check = check
+        if not isinstance(search, str) or search.lower() not in _SEARCHES:
+            raise ValueError(f"search must be 'astar' or 'bfs', got {search!r}")
+        self.search = search.lower()
+        if max_expansions is not None:
+            if isinstance(max_expansions, bool) or not isinstance(max_expansions, (int, np.integer)):
+                raise TypeError(f"max_expansions must be an int or None, got {max_expansions!r}")
+            if max_expansions < 1:
+                raise ValueError(f"max_expansions must be at least 1, got {max_expansions!r}")
+            max_expansions = int(max_expansions)
+        self.max_expansions = max_expansions
+
+        # Grid points (i dx, j dy) with 0 <= i dx <= Xmax; the small slack admits Xmax itself
+        # when Xmax / dx rounds just below an integer.
+        self.nx = int(math.floor(self.Xmax / self.dx * (1 + 1e-12))) + 1
+        self.ny = int(math.floor(self.Ymax / self.dy * (1 + 1e-12))) + 1
+        if self.nx * self.ny > MAX_GRID_POINTS:
+            raise ValueError(
+                f"dx = {self.dx:g}, dy = {self.dy:g} give a grid of {self.nx} x {self.ny} = {self.nx * self.ny} points, "
+                f"more than {MAX_GRID_POINTS}: choose a coarser grid"
+            )
+        self.xs = _grid_coordinates(self.dx, self.nx)
+        self.ys = _grid_coordinates(self.dy, self.ny)
+        while self.xs and self.xs[-1] > self.Xmax:
+            self.xs.pop()
+        while self.ys and self.ys[-1] > self.Ymax:
+            self.ys.pop()
+        self.nx, self.ny = len(self.xs), len(self.ys)
+        self.last_result: TwoRobotResult | None = None
+        self._precompute_single_robot()
+        self._precompute_robot_robot()
+
+    # ------------------------------------------------------------ precomputation
+    def _cell(self, i: int, j: int) -> int:
+        """Integer id of grid point (i, j)."""
+        return i * self.ny + j
+
+    def _precompute_single_robot(self) -> None:
+        """Free grid points and obstacle-free single moves, vectorised over obstacles."""
+        r = self.robot_radius
+        ii, jj = np.meshgrid(np.arange(self.nx), np.arange(self.ny), indexing="ij")
+        ii, jj = ii.ravel(), jj.ravel()  # cell c = i * ny + j
+        points = np.column_stack((np.asarray(self.xs)[ii], np.asarray(self.ys)[jj]))  # (cells, 2)
+        self._points = points
+        in_box = (points[:, 0] >= r) & (points[:, 0] <= self.Xmax - r) & (points[:, 1] >= r) & (points[:, 1] <= self.Ymax - r)
+        centres = self.obstacles[:, :2]
+        reach = r + self.obstacles[:, 2]  # C-space radii r + r_o
+        free = in_box.copy()
+        # Chunks keep the (points, obstacles) arrays small for large worlds.
+        chunk = max(1, 2_000_000 // max(1, len(centres)))
+        for start in range(0, len(points), chunk):
+            block = points[start : start + chunk]
+            if len(centres):
+                diff = block[:, None, :] - centres[None, :, :]
+                clear = ((diff[..., 0] ** 2 + diff[..., 1] ** 2) > reach**2).all(axis=1)
+                free[start : start + chunk] &= clear
+        self.free = free  # (cells,) bool
+
+        # Moves up (+j) and right (+i) from every free point to a free neighbour; down and
+        # left are the same segments walked backwards.
+        up_ok = free & (jj < self.ny - 1)
+        up_ok[up_ok] &= free[np.flatnonzero(up_ok) + 1]
+        right_ok = free & (ii < self.nx - 1)
+        right_ok[right_ok] &= free[np.flatnonzero(right_ok) + self.ny]
+        for ok, offset in ((up_ok, 1), (right_ok, self.ny)):
+            sources = np.flatnonzero(ok)
+            for start in range(0, len(sources), chunk):
+                src = sources[start : start + chunk]
+                if len(centres) and len(src):
+                    a = points[src][:, None, :]
+                    b = points[src + offset][:, None, :]
+                    d_pls = point_segment_distance(centres[None, :, :], a, b)  # (moves, obstacles)
+                    ok[src] = (d_pls > reach[None, :]).all(axis=1)
+        # targets[c, a]: the cell reached by move a from c, or -1 if the move is not allowed.
+        cells = np.arange(len(points))
+        targets = np.full((len(points), 5), -1, dtype=np.int64)
+        targets[up_ok, 0] = cells[up_ok] + 1
+        down_ok = np.zeros_like(up_ok)
+        down_ok[1:] = up_ok[:-1]
+        targets[down_ok, 1] = cells[down_ok] - 1
+        left_ok = np.zeros_like(right_ok)
+        left_ok[self.ny :] = right_ok[: len(right_ok) - self.ny]
+        targets[left_ok, 2] = cells[left_ok] - self.ny
+        targets[right_ok, 3] = cells[right_ok] + self.ny
+        if self.allow_wait:
+            targets[free, _WAIT] = cells[free]
+        self._targets = targets
+        # Per cell, the allowed (action, target) pairs as Python tuples for the search loop;
+        # the second list leaves out the wait (used when the other robot waits).
+        moves: list[tuple[tuple[int, int], ...]] = [()] * len(points)
+        moves_no_wait: list[tuple[tuple[int, int], ...]] = [()] * len(points)
+        for c in np.flatnonzero(free).tolist():
+            row = targets[c].tolist()
+            moves[c] = tuple((a, t) for a, t in enumerate(row) if t >= 0)
+            moves_no_wait[c] = tuple((a, t) for a, t in enumerate(row[:4]) if t >= 0)
+        self._moves = moves
+        self._moves_no_wait = moves_no_wait
+        self._ij = list(zip(ii.tolist(), jj.tolist()))
+
+    def _precompute_robot_robot(self) -> None:
+        """Robot-robot verdict of every pair of moves at every grid offset that can matter.
+
+        Two moves starting more than 2r + 2 max(dx, dy) apart never come within 2r, so only
+        offsets (di, dj) in a window need a table. Each entry is decided on the offsets;
+        where the distance lies within a tiny margin of 2r (rounding could then differ
+        from the real coordinates) it is marked borderline and decided in the search on
+        the real coordinates, so the verdict is always that of the real floats.
+        """
+        r2 = 2.0 * self.robot_radius
+        longest = max(self.dx, self.dy)
+        self._window_i = min(self.nx - 1, int((r2 + 2 * longest) / self.dx) + 1)
+        self._window_j = min(self.ny - 1, int((r2 + 2 * longest) / self.dy) + 1)
+        self._margin = 1e-9 * max(self.Xmax, self.Ymax, longest)
+        di, dj = np.meshgrid(
+            np.arange(-self._window_i, self._window_i + 1), np.arange(-self._window_j, self._window_j + 1), indexing="ij"
+        )
+        di, dj = di.ravel(), dj.ravel()
+        steps = np.array(_MOVE_STEPS, dtype=float) * (self.dx, self.dy)  # (5, 2)
+        # Broadcast shape (offsets, move of robot 1, move of robot 2, 2).
+        a1 = np.zeros((1, 1, 1, 2))
+        b1 = steps[None, :, None, :]
+        a2 = np.stack((di * self.dx, dj * self.dy), axis=-1)[:, None, None, :]
+        b2 = a2 + steps[None, None, :, :]
+        end_gap = np.hypot(b1[..., 0] - b2[..., 0], b1[..., 1] - b2[..., 1])
+        if self.check == "segments":
+            motion_gap = segment_segment_distance(a1, b1, a2, b2)
+        else:
+            motion_gap = timed_min_distance(a1, b1, a2, b2)
+        gap = np.minimum(end_gap, motion_gap)
+        codes = np.where(gap > r2 + self._margin, _FREE, np.where(gap < r2 - self._margin, _CONFLICT, _BORDERLINE))
+        codes[:, _WAIT, _WAIT] = _CONFLICT  # both robots never wait at once
+        flat = codes.reshape(len(di), 25).tolist()
+        self._conflicts = {(int(p), int(q)): tuple(row) for p, q, row in zip(di.tolist(), dj.tolist(), flat)}
+        self._exact_cache: dict[tuple[int, int, int, int], bool] = {}
+
+    def _robots_apart(self, c1: int, a1: int, c2: int, a2: int) -> bool:
+        """Robot-robot condition of one joint action on the real coordinates (borderline cases)."""
+        key = (c1, a1, c2, a2)
+        cached = self._exact_cache.get(key)
+        if cached is not None:
+            return cached
+        p1a, p1b = self._points[c1], self._points[self._targets[c1, a1]]
+        p2a, p2b = self._points[c2], self._points[self._targets[c2, a2]]
+        r2 = 2.0 * self.robot_radius
+        end = p1b - p2b
+        ok = bool(end[0] ** 2 + end[1] ** 2 > r2 * r2)
+        if ok:
+            if self.check == "segments":
+                ok = bool(segment_segment_distance(p1a, p1b, p2a, p2b) > r2)
+            else:
+                ok = bool(timed_min_distance(p1a, p1b, p2a, p2b) > r2)
+        self._exact_cache[key] = ok
+        return ok
+
+    # ------------------------------------------------------------------ queries
+    @property
+    def joint_actions(self) -> list[tuple[tuple[float, float], tuple[float, float]]]:
+        """The joint actions ((ux1, uy1), (ux2, uy2)): 16, or 24 with waiting."""
+        count = 5 if self.allow_wait else 4
+        singles = [(float(si * self.dx), float(sj * self.dy)) for si, sj in _MOVE_STEPS[:count]]
+        return [(u1, u2) for u1 in singles for u2 in singles if not (u1 == (0.0, 0.0) and u2 == (0.0, 0.0))]
+
+    def free_grid_points(self) -> np.ndarray:
+        """The grid points where one robot alone is collision-free, shape (k, 2)."""
+        return self._points[self.free].copy()
+
+    def _grid_point(self, q: Any, name: str) -> int:
+        """Validate one start/goal (x, y): in the box, on the grid, clear of obstacles; its cell id."""
+        if isinstance(q, (str, bytes)) or not hasattr(q, "__len__"):
+            raise TypeError(f"{name} must be an (x, y) grid point, got {q!r}")
+        if len(q) not in (2, 3):
+            raise ValueError(f"{name} must be (x, y) (or (x, y, theta), theta ignored), got {len(q)} entries: {q!r}")
+        x, y = (_real(v, f"{name}[{k}]") for k, v in enumerate(q[:2]))
+        r = self.robot_radius
+        for axis, value, size in (("x", x, self.Xmax), ("y", y, self.Ymax)):
+            if not r <= value <= size - r:
+                raise ValueError(
+                    f"{name} {axis} = {value:g} is outside [{r:g}, {size - r:g}]: a robot of radius {r:g} "
+                    f"centred there would leave the workspace [0, {size:g}]"
+                )
+        indices = []
+        for axis, value, step, coords in (("x", x, self.dx, self.xs), ("y", y, self.dy, self.ys)):
+            k = int(round(value / step))
+            if not (0 <= k < len(coords)) or abs(value - coords[k]) > 1e-9 * step:
+                raise ValueError(f"{name} {axis} = {value!r} is off the grid: not a multiple of d{axis} = {step:g}")
+            indices.append(k)
+        cell = self._cell(*indices)
+        if not self.free[cell]:
+            px, py = self._points[cell]
+            distances = np.hypot(self.obstacles[:, 0] - px, self.obstacles[:, 1] - py)
+            k = int(np.argmax(distances <= r + self.obstacles[:, 2]))
+            ox, oy, orad = self.obstacles[k]
+            raise ValueError(
+                f"{name} = ({px:g}, {py:g}) is in collision with obstacle {k} (x={ox:g}, y={oy:g}, r={orad:g}): "
+                f"the centre is {distances[k]:g} from it, not more than r + r_o = {r + orad:g}"
+            )
+        return cell
+
+    def _check_apart(self, c1: int, c2: int, name_1: str, name_2: str) -> None:
+        """ValueError if the two robots at cells c1, c2 touch or overlap."""
+        (x1, y1), (x2, y2) = self._points[c1], self._points[c2]
+        r2 = 2.0 * self.robot_radius
+        if not (x1 - x2) ** 2 + (y1 - y2) ** 2 > r2 * r2:
+            raise ValueError(
+                f"{name_1} = ({x1:g}, {y1:g}) and {name_2} = ({x2:g}, {y2:g}) put the robots "
+                f"{math.hypot(x1 - x2, y1 - y2):g} apart, not more than 2r = {r2:g}: they overlap or touch"
+            )
+
+    # ----------------------------------------------------------------- planning
+    def plan(
+        self, start_1: Sequence[float], goal_1: Sequence[float], start_2: Sequence[float], goal_2: Sequence[float]
+    ) -> list[tuple[float, float, float, float]]:
+        """A fewest-step joint plan from (start_1, start_2) to (goal_1, goal_2).
+
+        Args:
+            start_1, goal_1, start_2, goal_2: grid points ``(x, y)`` of robot 1 and robot 2
+                (a point within 1e-9 dx of a grid point is that grid point).
+
+        Returns:
+            The joint states ``(x1, y1, x2, y2)`` (plain floats, the grid's coordinates)
+            from the start to the goal, consecutive states one allowed joint action apart;
+            a single state if the starts are the goals. No plan: ``[]``. Either way
+            ``last_result`` (a :class:`TwoRobotResult`) says what happened.
+
+        Raises:
+            TypeError, ValueError: a start or goal malformed, outside the box, off the grid,
+                in collision (the obstacle is named), or the robots overlapping.
+        """
+        s1 = self._grid_point(start_1, "start_1")
+        g1 = self._grid_point(goal_1, "goal_1")
+        s2 = self._grid_point(start_2, "start_2")
+        g2 = self._grid_point(goal_2, "goal_2")
+        self._check_apart(s1, s2, "start_1", "start_2")
+        self._check_apart(g1, g2, "goal_1", "goal_2")
+        began = time.perf_counter()
+        cells = self.nx * self.ny
+        start, goal = s1 * cells + s2, g1 * cells + g2
+
+        def finish(solved: bool, reason: str, expanded: int, generated: int, steps: int | None) -> None:
+            self.last_result = TwoRobotResult(
+                solved, reason, expanded, generated, time.perf_counter() - began, steps, self.search, self.check, self.allow_wait
+            )
+
+        (i1, j1), (k1, l1) = self._ij[s1], self._ij[g1]
+        (i2, j2), (k2, l2) = self._ij[s2], self._ij[g2]
+        if not self.allow_wait and (i1 + j1 + i2 + j2 - k1 - l1 - k2 - l2) % 2:
+            # Every joint step changes i1 + j1 and i2 + j2 by one each, so the parity of
+            # their sum never changes: no plan, proved without searching.
+            finish(False, "no plan: without waiting the parity of i1 + j1 + i2 + j2 never changes, and start and goal differ in it", 0, 0, None)
+            return []
+        found, expanded, frontier = self._search(start, goal, g1, g2)
+        if not found:
+            limit_hit = self.max_expansions is not None and expanded >= self.max_expansions
+            reason = (
+                f"expansion limit: no plan after {expanded} expanded states"
+                if limit_hit
+                else f"no plan: all {len(frontier.parents)} joint states reachable from the start were searched"
+            )
+            finish(False, reason, expanded, len(frontier.parents), None)
+            return []
+        states = frontier.get_path(goal)
+        xs, ys = self.xs, self.ys
+        plan = []
+        for s in states:
+            c1, c2 = divmod(s, cells)
+            (p, q), (u, v) = self._ij[c1], self._ij[c2]
+            plan.append((xs[p], ys[q], xs[u], ys[v]))
+        finish(True, f"solved: {len(plan) - 1} joint steps", expanded, len(frontier.parents), len(plan) - 1)
+        return plan
+
+    def _search(self, start: int, goal: int, g1: int, g2: int):
+        """BFS or A* over joint states s = c1 * cells + c2; returns (found, expanded, frontier)."""
+        cells = self.nx * self.ny
+        ij = self._ij
+        if self.search == "astar":
+            gi1, gj1 = ij[g1]
+            gi2, gj2 = ij[g2]
+            h1 = [abs(i - gi1) + abs(j - gj1) for i, j in ij]
+            h2 = [abs(i - gi2) + abs(j - gj2) for i, j in ij]
+            frontier = frontiers.QueueAstar(lambda s: max(h1[s // cells], h2[s % cells]))
+        else:
+            frontier = frontiers.QueueBFS()
+        frontier.insert(start, None, 0)
+        moves, moves_no_wait = self._moves, self._moves_no_wait
+        conflicts = self._conflicts
+        costs = frontier.costs
+        insert, pop = frontier.insert, frontier.pop
+        limit = self.max_expansions if self.max_expansions is not None else -1
+        expanded = 0
+        while True:
+            try:
+                s = pop()
+            except IndexError:
+                return False, expanded, frontier
+            if s == goal:
+                return True, expanded, frontier
+            if expanded == limit:
+                return False, expanded, frontier
+            expanded += 1
+            cost = costs[s] + 1
+            c1, c2 = divmod(s, cells)
+            i1, j1 = ij[c1]
+            i2, j2 = ij[c2]
+            codes = conflicts.get((i2 - i1, j2 - j1))
+            for a1, t1 in moves[c1]:
+                base = t1 * cells
+                second = moves_no_wait[c2] if a1 == _WAIT else moves[c2]
+                if codes is None:  # far apart: every pair of moves keeps the robots apart
+                    for a2, t2 in second:
+                        insert(base + t2, s, cost)
+                    continue
+                row = a1 * 5
+                for a2, t2 in second:
+                    code = codes[row + a2]
+                    if code == _FREE or (code == _BORDERLINE and self._robots_apart(c1, a1, c2, a2)):
+                        insert(base + t2, s, cost)
+
+
+def format_joint_plan(plan: Sequence[Sequence[float]]) -> str:
+    """One line per joint state: ``k: (x1, y1) (x2, y2)``, floats in round-trip precision."""
+    return "\n".join(f"{k:3d}: ({x1!r}, {y1!r}) ({x2!r}, {y2!r})" for k, (x1, y1, x2, y2) in enumerate(plan))
+
+
+# ---------------------------------------------------------------- the example
+@dataclass(frozen=True)
+class TwoRobotExample:
+    """A two-robot problem: workspace, obstacles, grid, starts and goals."""
+
+    name: str
+    robot_radius: float
+    Xmax: float
+    Ymax: float
+    obstacles: tuple[tuple[float, float, float], ...]
+    dx: float
+    dy: float
+    start_1: tuple[float, float]
+    goal_1: tuple[float, float]
+    start_2: tuple[float, float]
+    goal_2: tuple[float, float]
+
+    def planner(self, **options: Any) -> TwoRobotGridPlanning:
+        """A :class:`TwoRobotGridPlanning` for this example (options: allow_wait, check, search, ...)."""
+        return TwoRobotGridPlanning(self.robot_radius, self.Xmax, self.Ymax, list(self.obstacles), self.dx, self.dy, **options)
+
+
+def cooperative_example_obstacles() -> list[tuple[float, float, float]]:
+    """Obstacles of the cooperative example on the 30 x 30 grid of points 1..30 (dx = dy = 1).
+
+    A band x in [10, 21] is solid except a one-point-wide corridor at y = 15 and a side
+    pocket two points deep at x = 15, y = 16..17; a few disks stand in the two rooms.
+    """
+    obstacles: list[tuple[float, float, float]] = []
+    # Walls of the corridor: overlapping disks centred between grid rows, so the corridor
+    # row stays free and the rows next to it are blocked.
+    for x in range(10, 22):
+        obstacles.append((x + 0.0, 13.8, 0.6))
+        if x not in (14, 15, 16):
+            obstacles.append((x + 0.0, 16.2, 0.6))
+    # The pocket's walls and end.
+    for y in (16.6, 17.6):
+        obstacles.append((13.8, y, 0.6))
+        obstacles.append((16.2, y, 0.6))
+    obstacles.append((15.0, 18.6, 0.55))
+    # Solid masses filling the band above and below the corridor (the upper ones leave
+    # room for the pocket).
+    for cx, cy, rad in ((12.0, 9.4, 4.4), (19.5, 9.4, 4.4), (15.75, 6.5, 4.0), (12.0, 3.0, 3.3), (19.5, 3.0, 3.3),
+                        (15.75, 1.5, 2.5), (11.6, 21.2, 4.4), (19.9, 21.2, 4.4), (15.75, 23.4, 4.0),
+                        (12.0, 27.0, 3.3), (19.5, 27.0, 3.3), (15.75, 28.5, 2.5)):
+        obstacles.append((cx, cy, rad))
+    # Scattered obstacles in the rooms.
+    for cx, cy, rad in ((4.0, 5.0, 1.2), (6.5, 22.0, 1.0), (3.0, 12.5, 0.8), (7.0, 9.5, 0.7), (3.5, 26.0, 1.1),
+                        (25.0, 6.0, 1.1), (27.5, 12.0, 0.9), (24.5, 24.5, 1.3), (28.0, 19.0, 0.7), (25.5, 16.5, 0.6)):
+        obstacles.append((cx, cy, rad))
+    return obstacles
+
+
+#: robots on opposite sides of a one-point-wide corridor swap sides; one must step into
+#: the pocket in the corridor's middle to let the other pass
+COOPERATIVE_EXAMPLE = TwoRobotExample(
+    name="corridor swap",
+    robot_radius=0.4,
+    Xmax=31.0,
+    Ymax=31.0,
+    obstacles=tuple(cooperative_example_obstacles()),
+    dx=1.0,
+    dy=1.0,
+    start_1=(5.0, 15.0),
+    goal_1=(26.0, 15.0),
+    start_2=(26.0, 15.0),
+    goal_2=(5.0, 15.0),
+)
+
+
+# ------------------------------------------------------------------- drawing
+_COLOURS = ("tab:blue", "tab:orange")
+
+
+def _draw_world(ax: Any, planner: TwoRobotGridPlanning, show_grid: bool = True) -> None:
+    """Workspace box, obstacles and (faint) the free grid points."""
+    from matplotlib.patches import Rectangle
+
+    from draw_cspace import draw_circular_obstacles
+
+    ax.add_patch(Rectangle((0, 0), planner.Xmax, planner.Ymax, fill=False, edgecolor="k", linewidth=1.0, zorder=1))
+    draw_circular_obstacles(ax, planner.obstacles)
+    if show_grid:
+        pts = planner.free_grid_points()
+        if len(pts) <= 20_000:
+            ax.plot(pts[:, 0], pts[:, 1], ".", color="0.8", markersize=2, zorder=1)
+    ax.set_xlim(0, planner.Xmax)
+    ax.set_ylim(0, planner.Ymax)
+    ax.set_aspect("equal")
+
+
+def draw_two_robot_plan(
+    ax: Any, planner: TwoRobotGridPlanning, plan: Sequence[Sequence[float]], snapshots: int | Sequence[int] = 5, title: str = ""
+) -> None:
+    """Both robots' paths in two colours and their disks at a few time steps.
+
+    Args:
+        ax: a matplotlib axis.
+        planner: the planner that made the plan (for the world and r).
+        plan: joint states (x1, y1, x2, y2) as returned by ``plan`` (empty: world only).
+        snapshots: how many time steps (evenly spaced, first and last included) show the
+            disks, or the list of steps; each disk is labelled with its step.
+        title: the axis title.
+    """
+    from matplotlib.patches import Circle
+
+    _draw_world(ax, planner)
+    if plan:
+        states = np.asarray(plan, dtype=float)
+        if isinstance(snapshots, (int, np.integer)):
+            steps = sorted({int(round(k)) for k in np.linspace(0, len(states) - 1, max(2, int(snapshots)))})
+        else:
+            steps = sorted({int(k) for k in snapshots if 0 <= int(k) < len(states)})
+        for robot, colour in enumerate(_COLOURS):
+            xy = states[:, 2 * robot : 2 * robot + 2]
+            # Robot 1 wide and solid, robot 2 narrow and dashed on top: shared stretches of
+            # the two paths stay visible.
+            style = dict(lw=4.0, alpha=0.7) if robot == 0 else dict(lw=1.8, linestyle="--")
+            ax.plot(xy[:, 0], xy[:, 1], color=colour, zorder=3, label=f"robot {robot + 1}", **style)
+            # Step labels above the disks for robot 1, below for robot 2, so they do not collide.
+            offset = (0, 9) if robot == 0 else (0, -9)
+            for rank, k in enumerate(steps):
+                alpha = 0.15 + 0.45 * rank / max(1, len(steps) - 1)
+                ax.add_patch(Circle(xy[k], planner.robot_radius, facecolor=colour, edgecolor=colour, alpha=alpha, zorder=4))
+                ax.annotate(str(k), xy[k], xytext=offset, textcoords="offset points", ha="center", va="center",
+                            fontsize=7, color=colour, zorder=5)
+            ax.plot(*xy[0], "o", color=colour, markersize=4, zorder=5)
+            ax.plot(*xy[-1], "*", color=colour, markersize=11, markeredgecolor="k", zorder=5)
+        ax.legend(loc="upper right", fontsize=8)
+    if title:
+        ax.set_title(title)
+
+
+def draw_two_robot_snapshot(ax: Any, planner: TwoRobotGridPlanning, plan: Sequence[Sequence[float]], step: int,
+                            window: tuple[float, float, float, float] | None = None) -> None:
+    """The world with both robots' disks at joint state ``step`` of ``plan`` (and the move
+    to the next state as arrows); ``window = (xmin, xmax, ymin, ymax)`` zooms in."""
+    from matplotlib.patches import Circle
+
+    _draw_world(ax, planner)
+    states = np.asarray(plan, dtype=float)
+    for robot, colour in enumerate(_COLOURS):
+        xy = states[step, 2 * robot : 2 * robot + 2]
+        ax.add_patch(Circle(xy, planner.robot_radius, facecolor=colour, edgecolor="k", alpha=0.8, zorder=4))
+        if step + 1 < len(states):
+            nxt = states[step + 1, 2 * robot : 2 * robot + 2]
+            if np.any(nxt != xy):
+                ax.annotate("", xy=nxt, xytext=xy, arrowprops=dict(arrowstyle="->", color="k", lw=1.0), zorder=5)
+    if window is not None:
+        ax.set_xlim(window[0], window[1])
+        ax.set_ylim(window[2], window[3])
+    ax.set_xticks([])
+    ax.set_yticks([])
+    ax.set_title(f"step {step}", fontsize=8)
+
+
+def two_robot_figure(planner: TwoRobotGridPlanning, plan: Sequence[Sequence[float]], title: str = "", panels: int = 8) -> Any:
+    """A figure: the whole plan on top (:func:`draw_two_robot_plan`) and, below, ``panels``
+    zoomed snapshots of the stretch where the robots are closest. Returns the figure."""
+    import matplotlib.pyplot as plt
+
+    if not plan:
+        fig, ax = plt.subplots(figsize=(8, 8 * planner.Ymax / planner.Xmax + 0.5))
+        draw_two_robot_plan(ax, planner, plan, title=title)
+        return fig
+    steps = interaction_steps(plan, panels)
+    fig = plt.figure(figsize=(10, 9 * planner.Ymax / planner.Xmax + 1.6))
+    grid = fig.add_gridspec(2, len(steps), height_ratios=(5.0, 1.0))
+    draw_two_robot_plan(fig.add_subplot(grid[0, :]), planner, plan, snapshots=6, title=title)
+    states = np.asarray(plan, dtype=float)[steps[0] : steps[-1] + 2]
+    pad = planner.robot_radius + 1.5 * max(planner.dx, planner.dy)
+    xs, ys = states[:, 0::2], states[:, 1::2]
+    window = (xs.min() - pad, xs.max() + pad, ys.min() - pad, ys.max() + pad)
+    for column, step in enumerate(steps):
+        draw_two_robot_snapshot(fig.add_subplot(grid[1, column]), planner, plan, step, window)
+    fig.tight_layout()
+    return fig
+
+
+def interaction_steps(plan: Sequence[Sequence[float]], count: int) -> list[int]:
+    """``count`` steps spread over the stretch of ``plan`` where the robots are closest
+    (within 1.5 times their smallest distance plus one grid unit of it)."""
+    states = np.asarray(plan, dtype=float)
+    gaps = np.hypot(states[:, 0] - states[:, 2], states[:, 1] - states[:, 3])
+    near = np.flatnonzero(gaps <= 1.5 * gaps.min() + 1.0)
+    first, last = int(near.min()), int(near.max())
+    return sorted({int(round(k)) for k in np.linspace(first, last, count)})
+
+
+def animate_two_robot_plan(
+    planner: TwoRobotGridPlanning,
+    plan: Sequence[Sequence[float]],
+    filename: str,
+    *,
+    frames_per_step: int = 4,
+    fps: int = 12,
+    progress: Callable[[int, int], None] | None = None,
+) -> int:
+    """Write a GIF of the two robots moving along ``plan`` (matplotlib's Pillow writer).
+
+    Between joint states both robots move at constant speed, starting and ending together
+    (the timing ``check="timed"`` verifies). Args: ``frames_per_step`` frames per joint
+    step, ``fps`` frames per second, ``progress(frame, total)`` called per frame (e.g. to
+    report on stderr). Returns the number of frames written. ValueError for an empty plan.
+    """
+    import matplotlib.pyplot as plt
+    from matplotlib.animation import FuncAnimation, PillowWriter
+    from matplotlib.patches import Circle
+
+    if not plan:
+        raise ValueError("plan is empty: nothing to animate")
+    if frames_per_step < 1:
+        raise ValueError(f"frames_per_step must be at least 1, got {frames_per_step!r}")
+    states = np.asarray(plan, dtype=float)
+    # Positions at every frame: linear interpolation between consecutive joint states.
+    t = np.arange((len(states) - 1) * frames_per_step + 1) / frames_per_step
+    k = np.minimum(t.astype(int), len(states) - 2) if len(states) > 1 else np.zeros(len(t), dtype=int)
+    frac = (t - k)[:, None]
+    positions = states[k] + frac * (states[np.minimum(k + 1, len(states) - 1)] - states[k])
+
+    fig, ax = plt.subplots(figsize=(6, 6 * planner.Ymax / planner.Xmax + 0.4))
+    _draw_world(ax, planner)
+    for robot, colour in enumerate(_COLOURS):
+        ax.plot(states[:, 2 * robot], states[:, 2 * robot + 1], "-", color=colour, lw=1.0, alpha=0.6, zorder=3)
+    disks = [
+        ax.add_patch(Circle(positions[0, 2 * n : 2 * n + 2], planner.robot_radius, facecolor=c, edgecolor="k", zorder=5))
+        for n, c in enumerate(_COLOURS)
+    ]
+    label = ax.set_title("")
+
+    def update(frame: int):
+        for n, disk in enumerate(disks):
+            disk.center = tuple(positions[frame, 2 * n : 2 * n + 2])
+        label.set_text(f"step {t[frame]:.2f} of {len(states) - 1}")
+        return (*disks, label)
+
+    animation = FuncAnimation(fig, update, frames=len(positions), blit=False)
+    animation.save(filename, writer=PillowWriter(fps=fps), progress_callback=progress)
+    plt.close(fig)
+    return len(positions)
+
+
+# -------------------------------------------------------------- command line
+def add_cli_arguments(parser: Any) -> None:
+    """The two-robot options of ``main.py`` (``--two-robots`` itself and ``--animate`` are main's)."""
+    group = parser.add_argument_group("two robots (with --two-robots)")
+    group.add_argument("--check", choices=_CHECKS, default="segments", help="robot-robot check (default segments)")
+    group.add_argument("--allow-wait", action="store_true", help="let one robot stay put while the other moves")
+    group.add_argument("--search", choices=_SEARCHES, default="astar", help="search frontier (default astar)")
+
+
+def _stderr_progress(frame: int, total: int) -> None:
+    """Report every tenth of the frames on stderr."""
+    step = max(1, total // 10)
+    if frame % step == 0 or frame == total - 1:
+        print(f"animation: frame {frame + 1} of {total}", file=sys.stderr, flush=True)
+
+
+DEFAULT_FIGURE = "two_robots.png"
+
+
+def run_demo(args: Any, show: bool = False) -> int:
+    """Plan the cooperative example, print the plan, draw it (and animate it); exit status.
+
+    ``args`` may carry ``check``, ``allow_wait``, ``search``, ``save`` (figure file) and
+    ``animate`` (GIF file); missing ones take their defaults. ``show``: open a window
+    instead of saving (only when there is a display and no ``save``).
+    """
+    example = COOPERATIVE_EXAMPLE
+    check = getattr(args, "check", "segments")
+    allow_wait = bool(getattr(args, "allow_wait", False))
+    search = getattr(args, "search", "astar")
+    save = getattr(args, "save", None)
+    animate = getattr(args, "animate", None)
+    planner = example.planner(check=check, allow_wait=allow_wait, search=search)
+    plan = planner.plan(example.start_1, example.goal_1, example.start_2, example.goal_2)
+    result = planner.last_result
+    print(
+        f"two robots, {example.name} ({int(planner.free.sum())} free grid points, {len(example.obstacles)} obstacles, "
+        f"check {check}, {'waiting allowed' if allow_wait else 'no waiting'}, {search}): {result.reason}, "
+        f"{result.expanded} expanded states, {result.seconds:.3f} s"
+    )
+    if plan:
+        print("joint plan (step: robot 1, robot 2):")
+        print(format_joint_plan(plan))
+
+    import matplotlib
+
+    if not show:
+        matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    title = f"two robots, {example.name}: {result.reason}" + (f" ({check})" if plan else "")
+    fig = two_robot_figure(planner, plan, title=title)
+    fig.tight_layout()
+    if show:
+        plt.show()
+    else:
+        target = save or DEFAULT_FIGURE
+        fig.savefig(target, dpi=120)
+        print(f"figure saved to {target}" + ("" if save else " (no display)"))
+    plt.close(fig)
+    if animate:
+        if not plan:
+            print("no plan: nothing to animate", file=sys.stderr)
+            return 1
+        frames = animate_two_robot_plan(planner, plan, animate, progress=_stderr_progress)
+        print(f"animation ({frames} frames) saved to {animate}")
+    return 0
