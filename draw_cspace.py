@@ -19,6 +19,7 @@ __all__ = [
     "draw_configuration",
     "draw_robot",
     "draw_path",
+    "draw_cspace_boundary",
     "draw_plan",
 ]
 
@@ -112,40 +113,75 @@ def draw_robot(ax: Any, q: Sequence[float], robot_radius: float, color: str = "t
         ax.plot([q[0], q[0] + robot_radius * math.cos(q[2])], [q[1], q[1] + robot_radius * math.sin(q[2])], color=color, lw=1.5, zorder=4)
 
 
-def draw_path(ax: Any, path: Sequence[Sequence[float]], color: str = "tab:green", label: str | None = "path", robot_radius: float | None = None) -> None:
-    """The path as a bold polyline; with ``robot_radius``, the robot's disk at each vertex."""
-    pts = np.asarray(path, dtype=float)
-    ax.plot(pts[:, 0], pts[:, 1], "-", color=color, lw=2.5, label=label, zorder=3)
+def draw_path(ax: Any, path: Sequence[Sequence[float]], color: str = "tab:green", label: str | None = "path", robot_radius: float | None = None, vertex_markers: bool = False) -> None:
+    """The path as a bold polyline; with ``robot_radius``, the robot's disk at each vertex;
+    with ``vertex_markers``, a dot at each vertex (where the robot turns in place)."""
+    pts = np.asarray(path, dtype=float).reshape(-1, 2)
+    ax.plot(pts[:, 0], pts[:, 1], "-", color=color, lw=2.5, label=label, zorder=3, solid_capstyle="round")
+    if vertex_markers and len(pts):
+        ax.plot(pts[:, 0], pts[:, 1], "o", color=color, markersize=3.5, markeredgecolor="k", markeredgewidth=0.4, zorder=3.5)
     if robot_radius is not None:
         for q in pts:
             draw_robot(ax, q, robot_radius, color=color, alpha=0.15)
 
 
-def draw_plan(ax: Any, robot_radius: float, Xmax: float, Ymax: float, obstacles: Any, qI: Sequence[float], qG: Sequence[float], G: Any, path: Sequence[Sequence[float]], title: str = "") -> None:
-    """The full figure of one planning call: workspace, obstacles (filled) and their
-    C-space outlines (dashed), the tree thin and grey, the path bold, and the robot's
-    disk at start and goal with heading arrows; legend, labels, equal aspect."""
+def draw_cspace_boundary(ax: Any, robot_radius: float, Xmax: float, Ymax: float, label: str | None = None) -> None:
+    """Dashed outline of [r, Xmax - r] x [r, Ymax - r]: the walls grown by r (where the centre may go)."""
     from matplotlib.patches import Rectangle
 
+    r = float(robot_radius)
+    if r > 0:
+        ax.add_patch(Rectangle((r, r), Xmax - 2 * r, Ymax - 2 * r, fill=False, edgecolor="tab:red", linestyle="--", linewidth=0.8, zorder=2, label=label))
+
+
+def draw_plan(ax: Any, robot_radius: float, Xmax: float, Ymax: float, obstacles: Any, qI: Sequence[float], qG: Sequence[float], G: Any, path: Sequence[Sequence[float]], title: str = "", legend: str = "outside") -> None:
+    """The full figure of one planning call.
+
+    Draws the workspace [0, Xmax] x [0, Ymax], the obstacles filled, their C-space
+    obstacles (grown by the robot's radius r) and the walls moved in by r as dashed red
+    outlines (the centre must stay outside / inside them), the tree thin and grey, the
+    path bold with a dot at every vertex, and the robot's disk at start (blue) and goal
+    (red) with heading arrows (a 2-entry configuration has heading 0, as in the motion
+    plan); axis labels, equal aspect and a legend.
+
+    Args:
+        ax: a matplotlib axis.
+        robot_radius, Xmax, Ymax, obstacles: the world (obstacles as ``(x, y, r)`` or
+            objects with ``.x .y .r``).
+        qI, qG: ``(x, y)`` or ``(x, y, theta)``.
+        G: the tree (anything with ``draw(ax, ...)``), or None.
+        path: list of ``(x, y)``; empty for no path.
+        title: the axis title.
+        legend: ``"outside"`` (below the axis, so it hides nothing; the default),
+            ``"inside"`` (upper left corner) or ``"none"``.
+    """
+    from matplotlib.patches import Rectangle
+
+    if legend not in ("outside", "inside", "none"):
+        raise ValueError(f"legend must be 'outside', 'inside' or 'none', got {legend!r}")
     ax.add_patch(Rectangle((0, 0), Xmax, Ymax, fill=False, edgecolor="k", linewidth=1.0, zorder=1))
     ax.set_xlim(0, Xmax)
     ax.set_ylim(0, Ymax)
     draw_circular_obstacles(ax, obstacles)
-    draw_cspace_obstacles(ax, obstacles, robot_radius)
+    draw_cspace_obstacles(ax, obstacles, robot_radius, label=f"C-space obstacles and walls (grown by r = {robot_radius:g})")
+    draw_cspace_boundary(ax, robot_radius, Xmax, Ymax)
     if G is not None:
-        G.draw(ax, vertex_color="0.55", edge_color="0.65", vertex_size=2, linewidth=0.5, label="RRT tree", zorder=1)
-    if path:
-        draw_path(ax, path)
-    arrow = 0.05 * max(Xmax, Ymax)
+        G.draw(ax, vertex_color="0.55", edge_color="0.65", vertex_size=2, linewidth=0.5, label=f"RRT tree ({len(G)} vertices)" if hasattr(G, "__len__") else "RRT tree", zorder=1)
+    if path is not None and len(path):
+        draw_path(ax, path, label=f"path ({len(path)} vertices)", vertex_markers=True)
+    arrow = max(0.05 * max(Xmax, Ymax), robot_radius * 1.5)
     start = tuple(qI) if len(qI) >= 3 else (qI[0], qI[1], 0.0)
     goal = tuple(qG) if len(qG) >= 3 else (qG[0], qG[1], 0.0)
-    draw_robot(ax, start, robot_radius, color="tab:blue", label="start")
-    draw_robot(ax, goal, robot_radius, color="tab:red", label="goal")
-    _heading_arrow(ax, start, max(arrow, robot_radius * 1.5), "tab:blue")
-    _heading_arrow(ax, goal, max(arrow, robot_radius * 1.5), "tab:red")
+    draw_robot(ax, start, robot_radius, color="tab:blue", label="robot at start")
+    draw_robot(ax, goal, robot_radius, color="tab:red", label="robot at goal")
+    _heading_arrow(ax, start, arrow, "tab:blue")
+    _heading_arrow(ax, goal, arrow, "tab:red")
     ax.set_xlabel("x")
     ax.set_ylabel("y")
     ax.set_aspect("equal")
-    ax.legend(loc="upper left", fontsize="small", framealpha=0.85)
+    if legend == "outside":
+        ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.09), ncol=3, fontsize="small", frameon=False)
+    elif legend == "inside":
+        ax.legend(loc="upper left", fontsize="small", framealpha=0.85)
     if title:
         ax.set_title(title)

@@ -4,6 +4,7 @@
     python main.py --save out.png           # ... saved instead
     python main.py --world examples/forest.json --seed 3 --pr 0.05
     python main.py --two-robots --animate swap.gif   # two robots on a grid (multirobot.py)
+    python main.py --world examples/bug_trap.json --animate run.gif   # tree growing, then the robot
 
 Without a display the figure is saved (default ``rrt_plan.png``) and the file named.
 A bad world file or bad planner input prints one line and exits with status 2.
@@ -81,6 +82,10 @@ def main(argv: Sequence[str] | None = None) -> int:
 
         return run_demo(args, show=args.save is None and _has_display())
     try:
+        if args.animate:
+            from animation import check_animation_target
+
+            check_animation_target(args.animate)  # before planning: a .mp4 without ffmpeg fails at once
         world = load_world(args.world) if args.world else COURSE_EXAMPLE
         planner, G, p = plan_world(world, args)
     except (ValueError, TypeError) as error:
@@ -92,8 +97,26 @@ def main(argv: Sequence[str] | None = None) -> int:
         print(format_path(p))
     else:
         print("no path")
+    motions = None
+    if p:
+        from motion_plan import format_motions, motions_from_path, total_rotation
+
+        motions = motions_from_path(world.qI, world.qG, p)
+        print(f"motion plan ({len(motions)} motions, total rotation {total_rotation(motions):.3f} rad):")
+        print(format_motions(motions))
 
     import matplotlib
+
+    if args.animate:
+        # the animation is written, not shown; the static figure only with --save
+        matplotlib.use("Agg")
+        from animation import write_plan_animation
+
+        title = f"{world.name}: RRT, seed {args.seed}, pr {args.pr:g}"
+        write_plan_animation(args.animate, world.robot_radius, world.Xmax, world.Ymax, world.obstacles, world.qI, world.qG, G, p, motions, title=title, progress=sys.stderr)
+        print(f"animation saved to {args.animate}")
+        if args.save is None:
+            return 0
 
     show = args.save is None and _has_display()
     if not show:

@@ -23,6 +23,7 @@ from typing import Any, Sequence
 import numpy as np
 
 from graph import Graph
+from motion_plan import apply_motions, format_motions, motion_parameterisation, motions_from_path
 from obstacle import parse_circular_obstacles
 from planning import (
     DiskCollisionChecker,
@@ -36,6 +37,10 @@ __all__ = [
     "CircularMobileRobotPathPlanning",
     "DEFAULT_MAX_ITERATIONS",
     "DEFAULT_TIME_LIMIT",
+    "apply_motions",
+    "format_motions",
+    "motion_parameterisation",
+    "motions_from_path",
 ]
 
 #: iteration limit of :meth:`CircularMobileRobotPathPlanning.plan` by default
