@@ -59,3 +59,38 @@ def path_violations(path, robot_radius, xmax, ymax, obstacles, q_start=None, q_g
 def is_valid_path(path, robot_radius, xmax, ymax, obstacles, q_start=None, q_goal=None):
     """True iff :func:`path_violations` finds nothing."""
     return not path_violations(path, robot_radius, xmax, ymax, obstacles, q_start, q_goal)
+
+
+def path_type_problems(path):
+    """Sentences for every way ``path`` is not a list of (x, y) tuples of plain Python floats."""
+    if type(path) is not list:
+        return [f"path is a {type(path).__name__}, not a list"]
+    problems = []
+    for i, q in enumerate(path):
+        if type(q) is not tuple or len(q) != 2:
+            problems.append(f"vertex {i} is {q!r}, not a 2-tuple")
+            continue
+        for axis, value in zip("xy", q):
+            # type() is float, not isinstance: numpy.float64 is a float subclass.
+            if type(value) is not float:
+                problems.append(f"vertex {i} {axis} is a {type(value).__name__}, not a float")
+            elif not math.isfinite(value):
+                problems.append(f"vertex {i} {axis} = {value!r} is not finite")
+    return problems
+
+
+def segment_clearance(a, b, robot_radius, obstacles):
+    """min over obstacles of (distance from segment a-b to the centre) - (r + r_o); inf if none.
+
+    Positive iff the closed segment is collision-free; used to certify worlds the tests build.
+    """
+    best = math.inf
+    for ox, oy, orad in (_obstacle_xyr(o) for o in obstacles):
+        d = _segment_point_distance(float(a[0]), float(a[1]), float(b[0]), float(b[1]), ox, oy)
+        best = min(best, d - (robot_radius + orad))
+    return best
+
+
+def point_clearance(q, robot_radius, obstacles):
+    """min over obstacles of |q - centre| - (r + r_o); positive iff the centre position q is free."""
+    return segment_clearance(q, q, robot_radius, obstacles)
