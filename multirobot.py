@@ -73,6 +73,8 @@ _WAIT = 4
 _FREE, _CONFLICT, _BORDERLINE = 0, 1, 2
 #: largest grid (points per robot) a planner accepts; the joint space is its square
 MAX_GRID_POINTS = 1_000_000
+#: windows of at most this many grid offsets are tabulated up front, larger ones lazily
+_TABULATE_LIMIT = 20_000
 _CHECKS = ("segments", "timed")
 _SEARCHES = ("astar", "bfs")
 
@@ -141,9 +143,16 @@ class TwoRobotGridPlanning:
     Raises:
         TypeError, ValueError: for bad input, naming what is wrong.
 
-    What depends on one robot only (free grid points, obstacle-free single moves) and the
-    robot-robot verdict for every pair of moves at every nearby grid offset are computed
-    once here, vectorised; a search step then only looks up tables.
+    What depends on one robot only (free grid points, obstacle-free single moves) is
+    computed once here, vectorised over the obstacles, and so are the robot-robot verdicts
+    of every pair of moves at every grid offset where the robots can come within 2r (for
+    a robot wide against the grid, offset by offset when the search first meets it). A
+    search step then only looks up tables; joint states are integers c1 * cells + c2.
+
+    Attributes:
+        nx, ny: grid points along x and y; xs, ys: their coordinates (lists of floats).
+        free: (nx * ny,) bool, where one robot alone is collision-free (index i * ny + j).
+        joint_actions: the 16 (or 24) joint actions. last_result: see :meth:`plan`.
     """
 
     def __init__(
@@ -173,7 +182,7 @@ class TwoRobotGridPlanning:
         self.obstacles = parse_circular_obstacles(circular_obstacles)
         self.dx = _real(dx, "dx")
         self.dy = _real(dy, "dy")
-        for name, value, size in (("dx", self.dx, self.Xmax), ("dy", self.dy, self.Ymax)):
+        for name, value in (("dx", self.dx), ("dy", self.dy)):
             if value <= 0:
                 raise ValueError(f"{name} must be positive, got {value!r}")
         if not isinstance(allow_wait, (bool, np.bool_)):
@@ -219,90 +228,106 @@ class TwoRobotGridPlanning:
         return i * self.ny + j
 
     def _precompute_single_robot(self) -> None:
-        """Free grid points and obstacle-free single moves, vectorised over obstacles."""
-        r = self.robot_radius
-        ii, jj = np.meshgrid(np.arange(self.nx), np.arange(self.ny), indexing="ij")
-        ii, jj = ii.ravel(), jj.ravel()  # cell c = i * ny + j
-        points = np.column_stack((np.asarray(self.xs)[ii], np.asarray(self.ys)[jj]))  # (cells, 2)
-        self._points = points
-        in_box = (points[:, 0] >= r) & (points[:, 0] <= self.Xmax - r) & (points[:, 1] >= r) & (points[:, 1] <= self.Ymax - r)
-        centres = self.obstacles[:, :2]
-        reach = r + self.obstacles[:, 2]  # C-space radii r + r_o
-        free = in_box.copy()
-        # Chunks keep the (points, obstacles) arrays small for large worlds.
-        chunk = max(1, 2_000_000 // max(1, len(centres)))
-        for start in range(0, len(points), chunk):
-            block = points[start : start + chunk]
-            if len(centres):
-                diff = block[:, None, :] - centres[None, :, :]
-                clear = ((diff[..., 0] ** 2 + diff[..., 1] ** 2) > reach**2).all(axis=1)
-                free[start : start + chunk] &= clear
-        self.free = free  # (cells,) bool
+        """Free grid points and obstacle-free single moves, vectorised.
 
-        # Moves up (+j) and right (+i) from every free point to a free neighbour; down and
-        # left are the same segments walked backwards.
-        up_ok = free & (jj < self.ny - 1)
-        up_ok[up_ok] &= free[np.flatnonzero(up_ok) + 1]
-        right_ok = free & (ii < self.nx - 1)
-        right_ok[right_ok] &= free[np.flatnonzero(right_ok) + self.ny]
-        for ok, offset in ((up_ok, 1), (right_ok, self.ny)):
-            sources = np.flatnonzero(ok)
-            for start in range(0, len(sources), chunk):
-                src = sources[start : start + chunk]
-                if len(centres) and len(src):
-                    a = points[src][:, None, :]
-                    b = points[src + offset][:, None, :]
-                    d_pls = point_segment_distance(centres[None, :, :], a, b)  # (moves, obstacles)
-                    ok[src] = (d_pls > reach[None, :]).all(axis=1)
-        # targets[c, a]: the cell reached by move a from c, or -1 if the move is not allowed.
-        cells = np.arange(len(points))
-        targets = np.full((len(points), 5), -1, dtype=np.int64)
-        targets[up_ok, 0] = cells[up_ok] + 1
-        down_ok = np.zeros_like(up_ok)
-        down_ok[1:] = up_ok[:-1]
-        targets[down_ok, 1] = cells[down_ok] - 1
-        left_ok = np.zeros_like(right_ok)
-        left_ok[self.ny :] = right_ok[: len(right_ok) - self.ny]
-        targets[left_ok, 2] = cells[left_ok] - self.ny
-        targets[right_ok, 3] = cells[right_ok] + self.ny
+        Each obstacle is tested only against the grid points and moves in the box around it
+        that can come within r + r_o, a slice of the (nx, ny) arrays, so the cost grows with
+        the obstacles' areas, not with obstacles times grid points.
+        """
+        r = self.robot_radius
+        nx, ny = self.nx, self.ny
+        xs = np.asarray(self.xs)[:, None]  # (nx, 1)
+        ys = np.asarray(self.ys)[None, :]  # (1, ny)
+        free = ((xs >= r) & (xs <= self.Xmax - r)) & ((ys >= r) & (ys <= self.Ymax - r))  # (nx, ny)
+        boxes = []
+        for ox, oy, orad in self.obstacles.tolist():
+            reach = r + orad  # the C-space obstacle's radius
+            # Index ranges with a grid unit of slack each side (rounding never matters).
+            i0, i1 = max(0, math.floor((ox - reach) / self.dx) - 1), min(nx, math.floor((ox + reach) / self.dx) + 2)
+            j0, j1 = max(0, math.floor((oy - reach) / self.dy) - 1), min(ny, math.floor((oy + reach) / self.dy) + 2)
+            if i0 >= i1 or j0 >= j1:
+                continue
+            boxes.append((ox, oy, reach, i0, i1, j0, j1))
+            free[i0:i1, j0:j1] &= (xs[i0:i1] - ox) ** 2 + (ys[:, j0:j1] - oy) ** 2 > reach**2
+        # Moves up, (i, j) -> (i, j + 1), and right, (i, j) -> (i + 1, j), between free points;
+        # down and left are the same segments walked backwards. A move near an obstacle must
+        # keep D_pls > r + r_o; its source lies in the obstacle's box widened by one unit.
+        up = free[:, :-1] & free[:, 1:]  # (nx, ny - 1)
+        right = free[:-1, :] & free[1:, :]  # (nx - 1, ny)
+        for ox, oy, reach, i0, i1, j0, j1 in boxes:
+            centre = np.array([ox, oy])
+            ju0, iu1 = max(0, j0 - 1), min(nx - 1, i1)
+            for ok, (p0, p1, q0, q1), (di, dj) in (
+                (up, (i0, i1, ju0, min(ny - 1, j1)), (0, 1)),
+                (right, (max(0, i0 - 1), iu1, j0, j1), (1, 0)),
+            ):
+                if p0 >= p1 or q0 >= q1 or not ok[p0:p1, q0:q1].any():
+                    continue
+                a = np.stack(np.broadcast_arrays(xs[p0:p1], ys[:, q0:q1]), axis=-1)
+                b = np.stack(np.broadcast_arrays(xs[p0 + di : p1 + di], ys[:, q0 + dj : q1 + dj]), axis=-1)
+                ok[p0:p1, q0:q1] &= point_segment_distance(centre, a, b) > reach
+        cells = np.arange(nx * ny).reshape(nx, ny)  # cell c = i * ny + j
+        targets = np.full((nx, ny, 5), -1, dtype=np.int64)  # the cell reached by each move, or -1
+        targets[:, :-1, 0] = np.where(up, cells[:, :-1] + 1, -1)
+        targets[:, 1:, 1] = np.where(up, cells[:, 1:] - 1, -1)
+        targets[1:, :, 2] = np.where(right, cells[1:, :] - ny, -1)
+        targets[:-1, :, 3] = np.where(right, cells[:-1, :] + ny, -1)
         if self.allow_wait:
-            targets[free, _WAIT] = cells[free]
-        self._targets = targets
-        # Per cell, the allowed (action, target) pairs as Python tuples for the search loop;
-        # the second list leaves out the wait (used when the other robot waits).
-        moves: list[tuple[tuple[int, int], ...]] = [()] * len(points)
-        moves_no_wait: list[tuple[tuple[int, int], ...]] = [()] * len(points)
-        for c in np.flatnonzero(free).tolist():
-            row = targets[c].tolist()
-            moves[c] = tuple((a, t) for a, t in enumerate(row) if t >= 0)
-            moves_no_wait[c] = tuple((a, t) for a, t in enumerate(row[:4]) if t >= 0)
-        self._moves = moves
-        self._moves_no_wait = moves_no_wait
-        self._ij = list(zip(ii.tolist(), jj.tolist()))
+            targets[:, :, _WAIT] = np.where(free, cells, -1)
+        self.free = free.ravel()  # (cells,) bool
+        self._targets = targets.reshape(nx * ny, 5)
+        xx, yy = np.broadcast_arrays(xs, ys)
+        self._points = np.column_stack((xx.ravel(), yy.ravel()))  # (cells, 2)
+        # Per cell, the allowed (action, target) pairs as Python tuples for the search loop,
+        # built when the search first meets the cell (most cells of a big grid never are).
+        self._moves: list[tuple[tuple[int, int], ...] | None] = [None] * (nx * ny)
+        self._moves_no_wait: list[tuple[tuple[int, int], ...] | None] = [None] * (nx * ny)
+
+    def _cell_moves(self, c: int) -> tuple[tuple[int, int], ...]:
+        """The allowed (action, target) pairs of one robot at cell c (and, without the wait, stored too)."""
+        row = self._targets[c].tolist()
+        moves = tuple((a, t) for a, t in enumerate(row) if t >= 0)
+        self._moves[c] = moves
+        self._moves_no_wait[c] = tuple((a, t) for a, t in moves if a != _WAIT)
+        return moves
 
     def _precompute_robot_robot(self) -> None:
-        """Robot-robot verdict of every pair of moves at every grid offset that can matter.
+        """Robot-robot verdicts of every pair of moves at every grid offset that can matter.
 
-        Two moves starting more than 2r + 2 max(dx, dy) apart never come within 2r, so only
-        offsets (di, dj) in a window need a table. Each entry is decided on the offsets;
-        where the distance lies within a tiny margin of 2r (rounding could then differ
-        from the real coordinates) it is marked borderline and decided in the search on
-        the real coordinates, so the verdict is always that of the real floats.
+        During a step each robot's x stays within dx of where it started, so two robots
+        whose x differ by more than 2r + 2 dx at the start (or whose y differ by more than
+        2r + 2 dy) stay more than 2r apart: only offsets (di, dj) in a window need a
+        verdict. Small windows are tabulated here, large ones (a robot wide against the
+        grid) offset by offset when first met; see :meth:`_offset_codes`.
         """
         r2 = 2.0 * self.robot_radius
-        longest = max(self.dx, self.dy)
-        self._window_i = min(self.nx - 1, int((r2 + 2 * longest) / self.dx) + 1)
-        self._window_j = min(self.ny - 1, int((r2 + 2 * longest) / self.dy) + 1)
-        self._margin = 1e-9 * max(self.Xmax, self.Ymax, longest)
-        di, dj = np.meshgrid(
-            np.arange(-self._window_i, self._window_i + 1), np.arange(-self._window_j, self._window_j + 1), indexing="ij"
-        )
-        di, dj = di.ravel(), dj.ravel()
-        steps = np.array(_MOVE_STEPS, dtype=float) * (self.dx, self.dy)  # (5, 2)
-        # Broadcast shape (offsets, move of robot 1, move of robot 2, 2).
+        # One extra grid unit beyond the bound, so rounding can never matter at the border.
+        self._window_i = min(self.nx - 1, int(r2 / self.dx) + 3)
+        self._window_j = min(self.ny - 1, int(r2 / self.dy) + 3)
+        self._margin = 1e-9 * max(self.Xmax, self.Ymax, self.dx, self.dy)
+        self._steps = np.array(_MOVE_STEPS, dtype=float) * (self.dx, self.dy)  # (5, 2)
+        self._conflicts: dict[tuple[int, int], tuple[int, ...]] = {}
+        self._exact_cache: dict[tuple[int, int, int, int], bool] = {}
+        if (2 * self._window_i + 1) * (2 * self._window_j + 1) <= _TABULATE_LIMIT:
+            di, dj = np.meshgrid(
+                np.arange(-self._window_i, self._window_i + 1), np.arange(-self._window_j, self._window_j + 1), indexing="ij"
+            )
+            self._tabulate(di.ravel(), dj.ravel())
+
+    def _tabulate(self, di: np.ndarray, dj: np.ndarray) -> None:
+        """Verdicts for the 25 move pairs at grid offsets (di, dj), shape (m,), into the table.
+
+        Each verdict is decided on the offsets (di dx, dj dy); where the distance lies
+        within a tiny margin of 2r (rounding could then differ from the real coordinates)
+        it is marked borderline and decided in the search on the real coordinates
+        (:meth:`_robots_apart`), so the verdict is always that of the real floats.
+        """
+        r2 = 2.0 * self.robot_radius
+        steps = self._steps
+        # Broadcast shape (offsets, move of robot 1, move of robot 2, 2); robot 1 starts at 0.
         a1 = np.zeros((1, 1, 1, 2))
         b1 = steps[None, :, None, :]
-        a2 = np.stack((di * self.dx, dj * self.dy), axis=-1)[:, None, None, :]
+        a2 = np.stack((di * self.dx, dj * self.dy), axis=-1)[:, None, None, :].astype(float)
         b2 = a2 + steps[None, None, :, :]
         end_gap = np.hypot(b1[..., 0] - b2[..., 0], b1[..., 1] - b2[..., 1])
         if self.check == "segments":
@@ -312,9 +337,16 @@ class TwoRobotGridPlanning:
         gap = np.minimum(end_gap, motion_gap)
         codes = np.where(gap > r2 + self._margin, _FREE, np.where(gap < r2 - self._margin, _CONFLICT, _BORDERLINE))
         codes[:, _WAIT, _WAIT] = _CONFLICT  # both robots never wait at once
-        flat = codes.reshape(len(di), 25).tolist()
-        self._conflicts = {(int(p), int(q)): tuple(row) for p, q, row in zip(di.tolist(), dj.tolist(), flat)}
-        self._exact_cache: dict[tuple[int, int, int, int], bool] = {}
+        for p, q, row in zip(di.tolist(), dj.tolist(), codes.reshape(len(di), 25).tolist()):
+            self._conflicts[(p, q)] = tuple(row)
+
+    def _offset_codes(self, di: int, dj: int) -> tuple[int, ...]:
+        """The 25 verdicts (index 5 a1 + a2) at grid offset (di, dj) inside the window, cached."""
+        codes = self._conflicts.get((di, dj))
+        if codes is None:
+            self._tabulate(np.array([di]), np.array([dj]))
+            codes = self._conflicts[(di, dj)]
+        return codes
 
     def _robots_apart(self, c1: int, a1: int, c2: int, a2: int) -> bool:
         """Robot-robot condition of one joint action on the real coordinates (borderline cases)."""
@@ -355,23 +387,25 @@ class TwoRobotGridPlanning:
             raise ValueError(f"{name} must be (x, y) (or (x, y, theta), theta ignored), got {len(q)} entries: {q!r}")
         x, y = (_real(v, f"{name}[{k}]") for k, v in enumerate(q[:2]))
         r = self.robot_radius
-        for axis, value, size in (("x", x, self.Xmax), ("y", y, self.Ymax)):
+        indices = []
+        for axis, value, size, step, coords in (("x", x, self.Xmax, self.dx, self.xs), ("y", y, self.Ymax, self.dy, self.ys)):
             if not r <= value <= size - r:
                 raise ValueError(
                     f"{name} {axis} = {value:g} is outside [{r:g}, {size - r:g}]: a robot of radius {r:g} "
                     f"centred there would leave the workspace [0, {size:g}]"
                 )
-        indices = []
-        for axis, value, step, coords in (("x", x, self.dx, self.xs), ("y", y, self.dy, self.ys)):
             k = int(round(value / step))
             if not (0 <= k < len(coords)) or abs(value - coords[k]) > 1e-9 * step:
                 raise ValueError(f"{name} {axis} = {value!r} is off the grid: not a multiple of d{axis} = {step:g}")
+            if not r <= coords[k] <= size - r:  # the grid point itself, a rounding away
+                raise ValueError(f"{name} {axis}: the grid point {coords[k]!r} is outside [{r!r}, {size - r!r}]")
             indices.append(k)
         cell = self._cell(*indices)
         if not self.free[cell]:
             px, py = self._points[cell]
-            distances = np.hypot(self.obstacles[:, 0] - px, self.obstacles[:, 1] - py)
-            k = int(np.argmax(distances <= r + self.obstacles[:, 2]))
+            offsets_sq = (px - self.obstacles[:, 0]) ** 2 + (py - self.obstacles[:, 1]) ** 2
+            k = int(np.argmax(offsets_sq <= (r + self.obstacles[:, 2]) ** 2))  # the rule of self.free
+            distances = np.sqrt(offsets_sq)
             ox, oy, orad = self.obstacles[k]
             raise ValueError(
                 f"{name} = ({px:g}, {py:g}) is in collision with obstacle {k} (x={ox:g}, y={oy:g}, r={orad:g}): "
@@ -424,8 +458,8 @@ class TwoRobotGridPlanning:
                 solved, reason, expanded, generated, time.perf_counter() - began, steps, self.search, self.check, self.allow_wait
             )
 
-        (i1, j1), (k1, l1) = self._ij[s1], self._ij[g1]
-        (i2, j2), (k2, l2) = self._ij[s2], self._ij[g2]
+        (i1, j1), (k1, l1) = divmod(s1, self.ny), divmod(g1, self.ny)
+        (i2, j2), (k2, l2) = divmod(s2, self.ny), divmod(g2, self.ny)
         if not self.allow_wait and (i1 + j1 + i2 + j2 - k1 - l1 - k2 - l2) % 2:
             # Every joint step changes i1 + j1 and i2 + j2 by one each, so the parity of
             # their sum never changes: no plan, proved without searching.
@@ -446,26 +480,29 @@ class TwoRobotGridPlanning:
         plan = []
         for s in states:
             c1, c2 = divmod(s, cells)
-            (p, q), (u, v) = self._ij[c1], self._ij[c2]
+            (p, q), (u, v) = divmod(c1, self.ny), divmod(c2, self.ny)
             plan.append((xs[p], ys[q], xs[u], ys[v]))
         finish(True, f"solved: {len(plan) - 1} joint steps", expanded, len(frontier.parents), len(plan) - 1)
         return plan
 
     def _search(self, start: int, goal: int, g1: int, g2: int):
         """BFS or A* over joint states s = c1 * cells + c2; returns (found, expanded, frontier)."""
-        cells = self.nx * self.ny
-        ij = self._ij
+        ny = self.ny
+        cells = self.nx * ny
         if self.search == "astar":
-            gi1, gj1 = ij[g1]
-            gi2, gj2 = ij[g2]
-            h1 = [abs(i - gi1) + abs(j - gj1) for i, j in ij]
-            h2 = [abs(i - gi2) + abs(j - gj2) for i, j in ij]
+            # Each robot's grid distance |di| + |dj| to its goal, per cell, as Python ints.
+            i, j = np.divmod(np.arange(cells), ny)
+            (gi1, gj1), (gi2, gj2) = divmod(g1, ny), divmod(g2, ny)
+            h1 = (np.abs(i - gi1) + np.abs(j - gj1)).tolist()
+            h2 = (np.abs(i - gi2) + np.abs(j - gj2)).tolist()
             frontier = frontiers.QueueAstar(lambda s: max(h1[s // cells], h2[s % cells]))
         else:
             frontier = frontiers.QueueBFS()
         frontier.insert(start, None, 0)
-        moves, moves_no_wait = self._moves, self._moves_no_wait
-        conflicts = self._conflicts
+        moves, moves_no_wait, cell_moves = self._moves, self._moves_no_wait, self._cell_moves
+        conflicts, offset_codes = self._conflicts, self._offset_codes
+        window_i, window_j = self._window_i, self._window_j
+        robots_apart = self._robots_apart
         costs = frontier.costs
         insert, pop = frontier.insert, frontier.pop
         limit = self.max_expansions if self.max_expansions is not None else -1
@@ -482,20 +519,27 @@ class TwoRobotGridPlanning:
             expanded += 1
             cost = costs[s] + 1
             c1, c2 = divmod(s, cells)
-            i1, j1 = ij[c1]
-            i2, j2 = ij[c2]
-            codes = conflicts.get((i2 - i1, j2 - j1))
-            for a1, t1 in moves[c1]:
+            first = moves[c1] or cell_moves(c1)
+            second_all = moves[c2] or cell_moves(c2)
+            second_no_wait = moves_no_wait[c2]
+            i1, j1 = divmod(c1, ny)
+            i2, j2 = divmod(c2, ny)
+            di, dj = i2 - i1, j2 - j1
+            if -window_i <= di <= window_i and -window_j <= dj <= window_j:
+                codes = conflicts.get((di, dj)) or offset_codes(di, dj)
+            else:
+                codes = None  # far apart: every pair of moves keeps the robots apart
+            for a1, t1 in first:
                 base = t1 * cells
-                second = moves_no_wait[c2] if a1 == _WAIT else moves[c2]
-                if codes is None:  # far apart: every pair of moves keeps the robots apart
+                second = second_no_wait if a1 == _WAIT else second_all
+                if codes is None:
                     for a2, t2 in second:
                         insert(base + t2, s, cost)
                     continue
                 row = a1 * 5
                 for a2, t2 in second:
                     code = codes[row + a2]
-                    if code == _FREE or (code == _BORDERLINE and self._robots_apart(c1, a1, c2, a2)):
+                    if code == _FREE or (code == _BORDERLINE and robots_apart(c1, a1, c2, a2)):
                         insert(base + t2, s, cost)
 
 
@@ -700,14 +744,16 @@ def animate_two_robot_plan(
     *,
     frames_per_step: int = 4,
     fps: int = 12,
+    dpi: float = 80,
     progress: Callable[[int, int], None] | None = None,
 ) -> int:
     """Write a GIF of the two robots moving along ``plan`` (matplotlib's Pillow writer).
 
     Between joint states both robots move at constant speed, starting and ending together
     (the timing ``check="timed"`` verifies). Args: ``frames_per_step`` frames per joint
-    step, ``fps`` frames per second, ``progress(frame, total)`` called per frame (e.g. to
-    report on stderr). Returns the number of frames written. ValueError for an empty plan.
+    step, ``fps`` frames per second, ``dpi`` the frames' resolution, ``progress(frame,
+    total)`` called per frame (e.g. to report on stderr). Returns the number of frames
+    written. ValueError for an empty plan or a file name not ending in ``.gif``.
     """
     import matplotlib.pyplot as plt
     from matplotlib.animation import FuncAnimation, PillowWriter
@@ -715,6 +761,8 @@ def animate_two_robot_plan(
 
     if not plan:
         raise ValueError("plan is empty: nothing to animate")
+    if not str(filename).lower().endswith(".gif"):
+        raise ValueError(f"the two-robot animation is a GIF: {filename!r} must end in .gif")
     if frames_per_step < 1:
         raise ValueError(f"frames_per_step must be at least 1, got {frames_per_step!r}")
     states = np.asarray(plan, dtype=float)
@@ -741,7 +789,7 @@ def animate_two_robot_plan(
         return (*disks, label)
 
     animation = FuncAnimation(fig, update, frames=len(positions), blit=False)
-    animation.save(filename, writer=PillowWriter(fps=fps), progress_callback=progress)
+    animation.save(filename, writer=PillowWriter(fps=fps), dpi=dpi, progress_callback=progress)
     plt.close(fig)
     return len(positions)
 
@@ -778,6 +826,10 @@ def run_demo(args: Any, show: bool = False) -> int:
     search = getattr(args, "search", "astar")
     save = getattr(args, "save", None)
     animate = getattr(args, "animate", None)
+    if animate and not str(animate).lower().endswith(".gif"):
+        # Checked before planning so that a wrong name fails at once.
+        print(f"error: --animate with --two-robots writes a GIF: {animate!r} must end in .gif", file=sys.stderr)
+        return 2
     planner = example.planner(check=check, allow_wait=allow_wait, search=search)
     plan = planner.plan(example.start_1, example.goal_1, example.start_2, example.goal_2)
     result = planner.last_result
