@@ -465,12 +465,11 @@ class TwoRobotGridPlanning:
             # their sum never changes: no plan, proved without searching.
             finish(False, "no plan: without waiting the parity of i1 + j1 + i2 + j2 never changes, and start and goal differ in it", 0, 0, None)
             return []
-        found, expanded, frontier = self._search(start, goal, g1, g2)
-        if not found:
-            limit_hit = self.max_expansions is not None and expanded >= self.max_expansions
+        outcome, expanded, frontier = self._search(start, goal, g1, g2)
+        if outcome != "found":
             reason = (
                 f"expansion limit: no plan after {expanded} expanded states"
-                if limit_hit
+                if outcome == "limit"
                 else f"no plan: all {len(frontier.parents)} joint states reachable from the start were searched"
             )
             finish(False, reason, expanded, len(frontier.parents), None)
@@ -486,7 +485,10 @@ class TwoRobotGridPlanning:
         return plan
 
     def _search(self, start: int, goal: int, g1: int, g2: int):
-        """BFS or A* over joint states s = c1 * cells + c2; returns (found, expanded, frontier)."""
+        """BFS or A* over joint states s = c1 * cells + c2.
+
+        Returns ``(outcome, expanded, frontier)``, outcome ``"found"``, ``"exhausted"`` (every
+        reachable joint state searched) or ``"limit"`` (``max_expansions`` reached)."""
         ny = self.ny
         cells = self.nx * ny
         if self.search == "astar":
@@ -511,11 +513,11 @@ class TwoRobotGridPlanning:
             try:
                 s = pop()
             except IndexError:
-                return False, expanded, frontier
+                return "exhausted", expanded, frontier
             if s == goal:
-                return True, expanded, frontier
+                return "found", expanded, frontier
             if expanded == limit:
-                return False, expanded, frontier
+                return "limit", expanded, frontier
             expanded += 1
             cost = costs[s] + 1
             c1, c2 = divmod(s, cells)

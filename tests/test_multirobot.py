@@ -537,6 +537,13 @@ def test_expansion_limit():
     planner = TwoRobotGridPlanning(0.3, 8, 8, [], 1, 1, search="bfs", max_expansions=5)
     assert planner.plan((1, 1), (7, 7), (7, 7), (1, 1)) == []
     assert planner.last_result.expanded == 5 and "expansion limit" in planner.last_result.reason
+    # A search that runs out of states exactly at the limit reports the exhaustion.
+    task = ((1.0, 0.5), (4.0, 0.5), (4.0, 0.5), (1.0, 0.5))
+    unlimited = TwoRobotGridPlanning(*CORRIDOR)
+    assert unlimited.plan(*task) == []
+    exact = TwoRobotGridPlanning(*CORRIDOR, max_expansions=unlimited.last_result.expanded)
+    assert exact.plan(*task) == [] and exact.last_result.reason == unlimited.last_result.reason
+    assert "searched" in exact.last_result.reason
 
 
 # --------------------------------------------------------------------------------------
