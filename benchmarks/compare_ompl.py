@@ -305,22 +305,33 @@ def summarize(records: Sequence[Record], worlds: Sequence[World], rows: Sequence
                 if ompl["solved"] and ours["solved"]:
                     ours["length_ratio"] = ours["median_length"] / ompl["median_length"]
             for side, line in stats.items():
+                runs = [r for r in records if r.world == world.name and r.row == row and r.side == side]
+                notes = []
                 if not line["solvable"]:
-                    runs = [r for r in records if r.world == world.name and r.row == row and r.side == side]
                     in_time = sum(1 for r in runs if r.seconds <= time_limit * (1 + LIMIT_SLACK))
-                    line["note"] = (f"unsolvable: returned within limit+10% in {in_time}/{len(runs)}, "
-                                    f"median {line['median_seconds'] / time_limit:.2f} x limit")
+                    notes.append(f"unsolvable: returned within limit+10% in {in_time}/{len(runs)}, "
+                                 f"median {line['median_seconds'] / time_limit:.2f} x limit")
                     if line["solved"]:
-                        line["note"] += f"; {line['solved']} 'solutions' (see violations)"
-                elif line["solved"] < line["runs"]:
-                    line["note"] = f"{line['runs'] - line['solved']} run(s) unsolved"
+                        notes.append(f"{line['solved']} 'solutions' (see violations)")
+                else:
+                    late = sum(1 for r in runs if not r.solved and r.seconds > time_limit * (1 + LIMIT_SLACK))
+                    if late:
+                        notes.append(f"{late} unsolved run(s) took more than the time limit + 10%")
+                    if line["solved"] < line["runs"]:
+                        note = f"{line['runs'] - line['solved']} run(s) unsolved"
+                        if side == "ours" and not math.isnan(line["time_ratio"]):
+                            note += " (counted at their time, so the time ratio is a lower bound)"
+                        elif side == "ompl" and "ours" in stats and not math.isnan(stats["ours"]["time_ratio"]):
+                            note += " (counted at their time, so the time ratio is an upper bound)"
+                        notes.append(note)
+                line["note"] = "; ".join(notes)
                 table.append(line)
     return table
 
 
 COLUMNS = [
     ("world", "world"), ("planner", "planner"), ("solved", "solved/runs"), ("median_seconds", "median s"),
-    ("median_length", "median length"), ("length_over_bound", "length / |qG-qI|"), ("violations", "runs w/ violations"),
+    ("median_length", "median length"), ("length_over_bound", "length / straight line"), ("violations", "runs w/ violations"),
     ("time_ratio", "time ours/OMPL"), ("length_ratio", "length ours/OMPL"), ("note", "note"),
 ]
 
@@ -370,17 +381,24 @@ def plot_ratios(table: Sequence[dict[str, Any]], target: str, seeds: int) -> boo
     width = 0.8 / len(rows)
     fig, ax = plt.subplots(figsize=(max(6.0, 1.3 * len(worlds) * max(1, len(rows)) ** 0.5 + 2), 4.5))
     for j, row in enumerate(rows):
-        xs, ys = [], []
+        xs, ys, picked = [], [], []
         for i, world in enumerate(worlds):
             for l in lines:
                 if l["world"] == world and l["row"] == row:
                     xs.append(i + (j - (len(rows) - 1) / 2) * width)
                     ys.append(l["time_ratio"])
-        bars = ax.bar(xs, ys, width=width * 0.9, label=PAIRS[row][2] if row in PAIRS else row)
-        for bar, y in zip(bars, ys):
-            ax.annotate(f"{y:.2g}", (bar.get_x() + bar.get_width() / 2, y), ha="center",
+                    picked.append(l)
+        bars = ax.bar(xs, ys, width=width * 0.9, label=PAIRS[row][2] if row in PAIRS else row.replace("prm query", "prm, 2nd query"))
+        for bar, y, l in zip(bars, ys, picked):
+            text = f"{y:.3g}" if y >= 10 else f"{y:.2g}"
+            if l["solved"] < l["runs"]:  # ours timed out in some runs: hatch the bar, say how many solved
+                bar.set_hatch("//")
+                text += f"\n({l['solved']}/{l['runs']} solved)"
+            ax.annotate(text, (bar.get_x() + bar.get_width() / 2, y), ha="center",
                         va="bottom" if y >= 1 else "top", fontsize=7)
     ax.set_yscale("log")
+    every = [l["time_ratio"] for l in lines] + [1.0]
+    ax.set_ylim(min(every) / 2.5, max(every) * 3.0)  # room for the labels
     ax.axhline(1.0, color="k", linewidth=1)
     ax.set_xticks(range(len(worlds)))
     ax.set_xticklabels(worlds, rotation=20, ha="right")
@@ -412,11 +430,33 @@ def build_parser() -> argparse.ArgumentParser:
                         help="PNG bar chart of the time ratios (default docs/benchmark_ratios.png; '' for none)")
     parser.add_argument("--markdown", action="store_true", help="print the table as Markdown")
     parser.add_argument("--json", metavar="FILE", help="also write every run as JSON there")
+    parser.add_argument("--from-json", metavar="FILE",
+                        help="run nothing: print the table and draw the chart from a file written by --json")
     return parser
+
+
+def replay(args: argparse.Namespace) -> int:
+    """The table and chart of an earlier run, from its --json file (its world files must still exist)."""
+    with open(args.from_json, encoding="utf-8") as handle:
+        saved = json.load(handle)
+    old = saved["args"]
+    records = [Record(**r) for r in saved["runs"]]
+    try:
+        worlds = load_worlds(saved.get("world_files", old["worlds"]))
+    except ValueError as error:
+        raise SystemExit(f"error: {error}")
+    rows = list(dict.fromkeys(r.row for r in records))
+    table = summarize(records, worlds, rows, float(old["time_limit"]))
+    print(format_table(table, args.markdown))
+    if args.plot and any(r.side == "ompl" for r in records) and plot_ratios(table, args.plot, int(old["seeds"])):
+        print(f"ratio chart saved to {args.plot}", file=sys.stderr)
+    return 0
 
 
 def main(argv: Sequence[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
+    if args.from_json:
+        return replay(args)
     if args.seeds < 1:
         raise SystemExit("error: --seeds must be at least 1")
     if not args.time_limit > 0:
@@ -481,7 +521,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         print("\n(OMPL not installed: no ratios)")
     if args.json:
         with open(args.json, "w", encoding="utf-8") as handle:
-            json.dump({"args": {k: v for k, v in vars(args).items()}, "runs": [asdict(r) for r in records], "table": table},
+            json.dump({"args": vars(args), "world_files": [os.path.abspath(p) for p in (args.worlds or default_world_files())],
+                       "runs": [asdict(r) for r in records], "table": table},
                       handle, indent=1, default=str)
         print(f"runs written to {args.json}", file=sys.stderr)
     if args.plot and modules is not None:

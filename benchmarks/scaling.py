@@ -13,16 +13,19 @@ Parts (``--parts``, default all):
   no time limit) until the tree has ``--max-tree`` vertices (default 10^5). The planner
   offers no progress hook, so runs of increasing length are timed (``plan()`` only) and
   differenced: the cost per iteration between two checkpoints is
-  (T_k - T_{k-1}) / (iterations_k - iterations_{k-1}). Runs shorter than a second are
-  repeated (median of 3). Table and log-log plot (docs/scaling_tree.png).
+  (T_k - T_{k-1}) / (iterations_k - iterations_{k-1}). The last limit is cut to where the
+  tree should just reach --max-tree; a warm-up run comes first; runs shorter than a
+  second are repeated (median of up to 3). Table and log-log plot (docs/scaling_tree.png).
 - ``obstacles``: plan time against obstacle count: random forests of 30, 300, 3000 and
   30000 obstacles at constant density (0.08 obstacles per unit area, radii uniform in
   [0.2, 0.8], robot radius 0.5) in square worlds of matching size, start (1, 1) and goal
-  (L - 1, L - 1). Each forest is generated deterministically from ``--world-seed`` and
-  kept solvable by removing every obstacle that comes within 0.05 of a zig-zag corridor
-  from start to goal (checked with the benchmark's exact checker). Median over
+  (L - 1, L - 1). Each forest is drawn deterministically from ``--world-seed`` (less the
+  obstacles covering start or goal) and redrawn until a conservative grid flood fill of
+  this script's own proves it solvable (after 10 failed draws, the obstacles cutting a
+  zig-zag corridor are removed instead; the note of the world says which). Median over
   ``--seeds`` planner seeds; unsolved runs count with their time and are flagged. Every
-  path is checked exactly. Table and plot (docs/scaling_obstacles.png).
+  path is checked exactly. Table and plot of plan time and of time per iteration
+  (docs/scaling_obstacles.png).
 - ``draw``: ``G.draw(ax)`` and ``fig.canvas.draw()`` on an Agg figure for the tree part's
   largest tree (or one grown here to ``--max-tree`` vertices).
 - ``memory``: ``tracemalloc`` peak of one ``plan()`` call against tree size (runs of
@@ -336,24 +339,29 @@ def part_obstacles(args: argparse.Namespace, results: dict[str, Any]) -> None:
     results["obstacles"] = rows
     print_table(f"Plan time against obstacle count (constant density {FOREST_DENSITY}/unit^2, robot r {FOREST_ROBOT_RADIUS}, "
                 f"time limit {args.time_limit:g} s, median of {args.seeds} seeds)",
-                ["obstacles", "world side", "solved/runs", "median plan() s", "median iterations", "ms/iteration", "runs w/ violations"],
+                ["obstacles", "world side", "solved/runs", "median plan() s", "median iterations", "us/iteration", "runs w/ violations"],
                 [[str(r["obstacles"]), f"{r['side']:.1f}", f"{r['solved']}/{r['runs']}", f"{r['median_seconds']:.3f}",
-                  f"{r['median_iterations']:.0f}", f"{1e3 * r['median_seconds'] / max(1, r['median_iterations']):.3f}",
+                  f"{r['median_iterations']:.0f}", f"{1e6 * r['median_seconds'] / max(1, r['median_iterations']):.0f}",
                   str(r["violations"])] for r in rows], args.markdown)
     if args.plot_dir:
         plt = _figure()
-        fig, ax = plt.subplots(figsize=(6, 4.2))
+        fig, (ax, ax_iter) = plt.subplots(1, 2, figsize=(10, 4.2))
         counts = [r["obstacles"] for r in rows]
         ax.loglog(counts, [r["median_seconds"] for r in rows], "o-", label="median plan() time")
         for r in rows:
             if r["solved"] < r["runs"]:
-                ax.annotate(f"{r['solved']}/{r['runs']} solved", (r["obstacles"], r["median_seconds"]), fontsize=8,
-                            textcoords="offset points", xytext=(5, -12))
+                ax.annotate(f"{r['solved']}/{r['runs']} solved\n(time limit)", (r["obstacles"], r["median_seconds"]), fontsize=8,
+                            textcoords="offset points", xytext=(-20, -24))
         ax.set_xlabel("obstacles (world side grows as sqrt(count))")
         ax.set_ylabel("seconds")
-        ax.set_title("RRT plan time vs obstacle count, constant density")
+        ax.set_title("plan time vs obstacle count, constant density")
         ax.grid(True, which="both", alpha=0.3)
         ax.legend(fontsize=8)
+        ax_iter.loglog(counts, [1e6 * r["median_seconds"] / max(1, r["median_iterations"]) for r in rows], "s-", color="tab:green")
+        ax_iter.set_xlabel("obstacles")
+        ax_iter.set_ylabel("microseconds per iteration (median run)")
+        ax_iter.set_title("cost per RRT iteration vs obstacle count")
+        ax_iter.grid(True, which="both", alpha=0.3)
         fig.tight_layout()
         target = os.path.join(args.plot_dir, "scaling_obstacles.png")
         fig.savefig(target, dpi=110)
