@@ -128,9 +128,10 @@ class QueueAstar(Frontier):
             (never above the true cost) for A* to return optimal paths. Defaults to 0
             (uniform-cost search, Dijkstra).
 
-    An element may be inserted again with a lower cost; its parent and cost are then
-    replaced and the stale heap entry is skipped when popped. Ties pop in insertion order,
-    so the search is deterministic.
+    An element may be inserted again with a lower cost, even after it was popped (so an
+    admissible but inconsistent heuristic still gives optimal paths); its parent and cost
+    are then replaced and the stale heap entry is skipped when popped. Ties pop in
+    insertion order, so the search is deterministic.
     """
 
     def __init__(self, heuristic: Callable[[Hashable], float] | None = None) -> None:
@@ -141,8 +142,9 @@ class QueueAstar(Frontier):
         self._closed: set = set()
 
     def insert(self, x: Hashable, parent: Hashable | None, cost: float = 0.0) -> bool:
-        if x in self._closed or cost >= self.costs.get(x, float("inf")):
+        if cost >= self.costs.get(x, float("inf")):
             return False
+        self._closed.discard(x)  # a cheaper way to a popped element: expand it again
         self.parents[x] = parent
         self.costs[x] = cost
         heapq.heappush(self._heap, (cost + self.heuristic(x), next(self._counter), cost, x))
@@ -157,10 +159,14 @@ class QueueAstar(Frontier):
         raise IndexError("pop from an empty frontier")
 
     def __len__(self) -> int:
-        # Stale entries are dropped here so that emptiness is exact.
+        """The number of elements waiting to be expanded (stale heap entries not counted)."""
+        return sum(1 for _, _, cost, x in self._heap if x not in self._closed and cost == self.costs[x])
+
+    def is_empty(self) -> bool:
+        # Stale entries are dropped from the top until a live one shows (or none is left).
         while self._heap and (self._heap[0][3] in self._closed or self._heap[0][2] != self.costs[self._heap[0][3]]):
             heapq.heappop(self._heap)
-        return len(self._heap)
+        return not self._heap
 
 
 def get_frontier(name: str, heuristic: Callable[[Hashable], float] | None = None) -> Frontier:

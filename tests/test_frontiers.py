@@ -181,7 +181,11 @@ def test_astar_reinsertion_with_lower_cost():
     assert not q.is_empty()
     assert q.pop() == "x"  # once, at its lower cost; the stale entry at cost 5 is skipped
     assert q.is_empty() and len(q) == 0
-    assert not q.insert("x", "s", 1.0)  # already expanded
+    assert not q.insert("x", "s", 3.0)  # expanded, and not cheaper: ignored
+    assert q.is_empty()
+    assert q.insert("x", "s", 1.0)  # expanded, but cheaper now: reopened
+    assert q.parents["x"] == "s" and q.costs["x"] == 1.0
+    assert q.pop() == "x" and q.is_empty()
     with pytest.raises(IndexError):
         q.pop()
 
