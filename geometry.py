@@ -22,8 +22,12 @@ __all__ = [
     "segments_intersect",
     "segment_segment_distance",
     "first_contact",
+    "entering_parameter",
+    "segment_offset_distance_sq",
     "timed_min_distance",
     "grid_cells_on_segment",
+    "grid_cells_on_segments",
+    "grid_index",
 ]
 
 
@@ -65,17 +69,30 @@ def _segment_parameter(w: np.ndarray, d: np.ndarray) -> np.ndarray:
     len_sq = _dot(d, d)
     # A zero-length segment: t = 0 (its only point); dividing by 1 keeps this defined.
     t = _dot(w, d) / np.where(len_sq > 0.0, len_sq, 1.0)
-    return np.clip(t, 0.0, 1.0)
+    return np.minimum(np.maximum(t, 0.0), 1.0)
 
 
 def point_segment_distance_sq(p: ArrayLike, a: ArrayLike, b: ArrayLike) -> np.ndarray:
     """Squared distance from points ``p`` to closed segments ``a``-``b`` (broadcast, shape (...))."""
     a = np.asarray(a, dtype=float)
     d = np.asarray(b, dtype=float) - a
-    w = np.asarray(p, dtype=float) - a
-    t = _segment_parameter(w, d)
-    diff = w - t[..., None] * d
-    return _dot(diff, diff)
+    f = a - np.asarray(p, dtype=float)
+    return segment_offset_distance_sq(f[..., 0], f[..., 1], d[..., 0], d[..., 1])
+
+
+def segment_offset_distance_sq(fx: np.ndarray, fy: np.ndarray, dx: np.ndarray, dy: np.ndarray) -> np.ndarray:
+    """Squared distance from a point c to the segment a -> a + d, from the offset f = a - c.
+
+    Component-wise and broadcast (x and y parts as separate arrays), so that hot loops can
+    pass (K, 1) segments against (1, n) points, or flat pairs, without stacking.
+    """
+    len_sq = dx * dx + dy * dy
+    # A zero-length segment: t = 0 (its only point); dividing by 1 keeps this defined.
+    t = -(fx * dx + fy * dy) / np.where(len_sq > 0.0, len_sq, 1.0)
+    t = np.minimum(np.maximum(t, 0.0), 1.0)
+    ex = fx + t * dx
+    ey = fy + t * dy
+    return ex * ex + ey * ey
 
 
 def point_segment_distance(p: ArrayLike, a: ArrayLike, b: ArrayLike) -> np.ndarray:
@@ -127,7 +144,7 @@ def first_contact(a: ArrayLike, b: ArrayLike, centres: ArrayLike, radii: ArrayLi
     so it keeps growing).
 
     Args:
-        a, b: the segment's endpoints, shape (2,).
+        a, b: the segment's endpoints, shape (2,) (or broadcastable against ``centres``).
         centres: disk centres, shape (m, 2).
         radii: disk radii, shape (m,).
 
@@ -139,17 +156,25 @@ def first_contact(a: ArrayLike, b: ArrayLike, centres: ArrayLike, radii: ArrayLi
     d = np.asarray(b, dtype=float) - a
     f = a - np.asarray(centres, dtype=float)
     radii = np.asarray(radii, dtype=float)
-    half_b = _dot(f, d)  # half the linear coefficient of |f + t d|^2 - R^2
-    c = _dot(f, f) - radii * radii
-    disc = half_b * half_b - _dot(d, d) * c
-    t = np.full(np.shape(c), np.inf)
+    return entering_parameter(f[..., 0], f[..., 1], d[..., 0], d[..., 1], radii * radii)
+
+
+def entering_parameter(fx: np.ndarray, fy: np.ndarray, dx: np.ndarray, dy: np.ndarray, radius_sq: np.ndarray) -> np.ndarray:
+    """The rule of :func:`first_contact`, component-wise and broadcast.
+
+    For a point moving on a + t d (t in [0, 1]) and a disk of squared radius
+    ``radius_sq`` centred at c, given the offset f = a - c: the entering parameter, or
+    ``inf`` where the disk is not entered.
+    """
+    half_b = fx * dx + fy * dy  # half the linear coefficient of |f + t d|^2 - R^2
+    c = fx * fx + fy * fy - radius_sq
+    disc = half_b * half_b - (dx * dx + dy * dy) * c
     approaching = (half_b < 0.0) & (disc >= 0.0)
-    if approaching.any():
-        # Smaller root as c / (-half_b + sqrt(disc)): no cancellation since half_b < 0;
-        # c <= 0 (starting inside) gives t <= 0, clamped to 0.
-        root = np.maximum(c[approaching] / (np.sqrt(disc[approaching]) - half_b[approaching]), 0.0)
-        t[approaching] = np.where(root <= 1.0, root, np.inf)
-    return t
+    # Smaller root as c / (-half_b + sqrt(disc)): no cancellation since half_b < 0; c <= 0
+    # (starting inside) gives t <= 0, clamped to 0. Elsewhere the denominator is made 1.
+    denominator = np.where(approaching, np.sqrt(np.where(approaching, disc, 0.0)) - half_b, 1.0)
+    root = np.maximum(c / denominator, 0.0)
+    return np.where(approaching & (root <= 1.0), root, np.inf)
 
 
 def timed_min_distance(p1a: ArrayLike, p1b: ArrayLike, p2a: ArrayLike, p2b: ArrayLike) -> np.ndarray:
@@ -164,27 +189,84 @@ def timed_min_distance(p1a: ArrayLike, p1b: ArrayLike, p2a: ArrayLike, p2b: Arra
     return point_segment_distance(np.zeros(2), rel_a, rel_b)
 
 
+def grid_index(values: np.ndarray, origin: float, cell: float, count: int) -> np.ndarray:
+    """Index of the grid cell (of side ``cell``, the first starting at ``origin``) holding
+    each coordinate, clamped to [0, count - 1]: values beyond the grid fall in its border
+    cells."""
+    index = np.floor((values - origin) / cell)
+    return np.minimum(np.maximum(index, 0), count - 1).astype(np.int64)
+
+
+def grid_cells_on_segments(
+    a: np.ndarray, b: np.ndarray, origin: tuple[float, float], cell: float, shape: tuple[int, int]
+) -> tuple[np.ndarray, np.ndarray]:
+    """Every cell of a uniform grid that each segment a[i]-b[i] passes through.
+
+    The grid has square cells of side ``cell`` starting at ``origin`` and ``shape = (nx,
+    ny)`` cells; points beyond it count as lying in its border cells (each coordinate is
+    clamped into the grid). The answer is a superset of the cells the segment meets.
+
+    Clamping is affine between the parameters where the segment enters or leaves the
+    grid's x and y ranges, so each segment is first cut there (into at most 5 parts whose
+    clamped images are segments inside the grid). Each part is then cut into pieces no
+    longer than a cell, and each piece's bounding box, which spans at most 2 x 2 cells,
+    is taken whole.
+
+    Args:
+        a, b: segment endpoints, shape (m, 2).
+
+    Returns:
+        ``(segment, cell)``: two int arrays of equal length listing each (segment index,
+        cell id ``iy * nx + ix``) pair once, sorted by cell id, then segment index.
+    """
+    nx, ny = shape
+    a = np.asarray(a, dtype=float).reshape(-1, 2)
+    b = np.asarray(b, dtype=float).reshape(-1, 2)
+    m = len(a)
+    if m == 0:
+        empty = np.empty(0, dtype=np.int64)
+        return empty, empty
+    g0 = (a - origin) / cell
+    g1 = (b - origin) / cell
+    size = np.array([nx, ny], dtype=float)
+    inside = (g0 >= 0.0).all() and (g1 >= 0.0).all() and (g0 <= size).all() and (g1 <= size).all()
+    if inside:  # the usual case: nothing to clamp
+        p0, p1, part_owner = g0, g1, np.arange(m)
+    else:
+        delta = g1 - g0
+        # Parameters where each coordinate crosses 0 or its grid size (kept inside [0, 1]).
+        with np.errstate(divide="ignore", invalid="ignore"):
+            crossings = np.concatenate(((0.0 - g0) / delta, (size - g0) / delta), axis=1)
+        crossings = np.where(np.isfinite(crossings) & (crossings > 0.0) & (crossings < 1.0), crossings, 1.0)
+        cuts = np.sort(np.concatenate((np.zeros((m, 1)), crossings, np.ones((m, 1))), axis=1), axis=1)
+        low = cuts[:, :-1].ravel()
+        high = cuts[:, 1:].ravel()
+        part_owner = np.repeat(np.arange(m), 5)
+        keep = (high > low) | (np.arange(5 * m) % 5 == 0)  # every segment keeps a part, even a point
+        low, high, part_owner = low[keep], high[keep], part_owner[keep]
+        p0 = np.clip(g0[part_owner] + low[:, None] * delta[part_owner], 0.0, size)
+        p1 = np.clip(g0[part_owner] + high[:, None] * delta[part_owner], 0.0, size)
+    span = np.abs(p1 - p0).max(axis=1)
+    pieces = span.astype(np.int64) + 1
+    owner = np.repeat(np.arange(len(p0)), pieces)
+    k = np.arange(len(owner)) - (np.cumsum(pieces) - pieces)[owner]
+    step = (p1 - p0)[owner] / pieces[owner, None]
+    q0 = p0[owner] + k[:, None] * step
+    q1 = q0 + step
+    ix0 = grid_index(q0[:, 0], 0.0, 1.0, nx)
+    iy0 = grid_index(q0[:, 1], 0.0, 1.0, ny)
+    ix1 = grid_index(q1[:, 0], 0.0, 1.0, nx)
+    iy1 = grid_index(q1[:, 1], 0.0, 1.0, ny)
+    # A piece's box is covered by the cells of its two ends and the two mixed corners.
+    cells = np.concatenate((iy0 * nx + ix0, iy1 * nx + ix1, iy1 * nx + ix0, iy0 * nx + ix1))
+    segment = np.tile(part_owner[owner], 4)
+    keys = np.unique(cells * m + segment)
+    return keys % m, keys // m
+
+
 def grid_cells_on_segment(
     a: tuple[float, float], b: tuple[float, float], origin: tuple[float, float], cell: float, shape: tuple[int, int]
 ) -> np.ndarray:
-    """Ids ``iy * nx + ix`` of every cell of a uniform grid that segment a-b passes through.
-
-    The grid has square cells of side ``cell`` starting at ``origin`` and ``shape = (nx,
-    ny)`` cells; points beyond it count as lying in its border cells. The answer is a
-    superset (unique, sorted): the segment is cut into pieces no longer than a cell, and
-    each piece's bounding box, which spans at most 2 x 2 cells, is taken whole.
-    """
-    nx, ny = shape
-    inv = 1.0 / cell
-    gx0 = (a[0] - origin[0]) * inv
-    gy0 = (a[1] - origin[1]) * inv
-    gx1 = (b[0] - origin[0]) * inv
-    gy1 = (b[1] - origin[1]) * inv
-    pieces = int(max(abs(gx1 - gx0), abs(gy1 - gy0))) + 1
-    s = np.linspace(0.0, 1.0, pieces + 1)
-    ix = np.clip(np.floor(gx0 + s * (gx1 - gx0)).astype(np.int64), 0, nx - 1)
-    iy = np.clip(np.floor(gy0 + s * (gy1 - gy0)).astype(np.int64), 0, ny - 1)
-    # A piece's box is covered by the cells of its two ends and the two mixed corners.
-    xs = np.concatenate((ix[:-1], ix[1:], ix[:-1], ix[1:]))
-    ys = np.concatenate((iy[:-1], iy[1:], iy[1:], iy[:-1]))
-    return np.unique(ys * nx + xs)
+    """Ids ``iy * nx + ix`` of every grid cell that segment a-b passes through (unique,
+    sorted, a superset); see :func:`grid_cells_on_segments` for the grid."""
+    return grid_cells_on_segments(np.asarray(a, dtype=float)[None, :2], np.asarray(b, dtype=float)[None, :2], origin, cell, shape)[1]

@@ -19,7 +19,7 @@ from typing import Any, Iterator, Sequence
 import numpy as np
 
 from edge import EdgeStraight
-from geometry import grid_cells_on_segment
+from geometry import grid_cells_on_segments, grid_index
 
 __all__ = ["Graph", "Tree", "GraphCC", "SwathNearest", "frontiers"]
 
@@ -89,7 +89,7 @@ class Graph:
     """
 
     #: below this many edges, swath queries scan all edges (a numpy pass is cheap then)
-    SWATH_GRID_THRESHOLD = 2048
+    SWATH_GRID_THRESHOLD = 384
 
     def __init__(self, edge_creator: Any = None, bounds: Sequence[Sequence[float]] | None = None, capacity: int = 64):
         capacity = max(int(capacity), 4)
@@ -102,7 +102,7 @@ class Graph:
         self._ea = np.empty((capacity, 2))
         self._eb = np.empty((capacity, 2))
         self._m = 0
-        self._swath_grid: _SwathGrid | None = None
+        self._swath_index: _SwathIndex | None = None
         self._adj: list[dict[int, int]] = []  # vertex -> {neighbour: edge slot}
 
     # --------------------------------------------------------------- vertices
@@ -219,8 +219,6 @@ class Graph:
         self._ea[slot] = self._xy[u]
         self._eb[slot] = self._xy[v]
         self._m += 1
-        if self._swath_grid is not None:
-            self._swath_grid.insert(slot, self._ea[slot], self._eb[slot])
         return slot
 
     def _slot(self, u: int, v: int) -> int:
@@ -252,7 +250,7 @@ class Graph:
             self._eb[slot] = self._eb[last]
             moved = (int(self._eu[slot]), int(self._ev[slot]))
         self._m -= 1
-        self._swath_grid = None  # slots moved: the grid is rebuilt on demand
+        self._swath_index = None  # slots moved: the index is rebuilt on demand
         return moved
 
     def split_edge(self, u: int, v: int, t: float) -> int:
@@ -329,31 +327,47 @@ class Graph:
         Returns a :class:`SwathNearest`; on an empty graph its vertex is -1 and distance inf.
         """
         qx, qy = float(q[0]), float(q[1])
-        if self._m == 0:
-            vid, dist = self.nearest_vertex((qx, qy))
+        vid, vertex_dist = self.nearest_vertex((qx, qy))
+        if self._m == 0 or vertex_dist == 0.0:
             point = self._xy[vid].copy() if vid >= 0 else np.array([qx, qy])
-            return SwathNearest(point, dist, vid, None, 0.0)
-        slot, t, dist_sq = self._nearest_slot(qx, qy)
+            return SwathNearest(point, vertex_dist, vid, None, 0.0)
+        slots, ts, dist_sq = self.nearest_edges(np.array([[qx, qy]]))
+        slot, t, dist = int(slots[0]), float(ts[0]), math.sqrt(float(dist_sq[0]))
+        if vertex_dist < dist:  # a vertex on no edge
+            return SwathNearest(self._xy[vid].copy(), vertex_dist, vid, None, 0.0)
         a = self._ea[slot]
         b = self._eb[slot]
         length = math.hypot(b[0] - a[0], b[1] - a[1])
         if t * length <= tol:
-            return SwathNearest(a.copy(), math.sqrt(dist_sq), int(self._eu[slot]), None, 0.0)
+            return SwathNearest(a.copy(), dist, int(self._eu[slot]), None, 0.0)
         if (1.0 - t) * length <= tol:
-            return SwathNearest(b.copy(), math.sqrt(dist_sq), int(self._ev[slot]), None, 1.0)
+            return SwathNearest(b.copy(), dist, int(self._ev[slot]), None, 1.0)
         point = a + t * (b - a)
-        return SwathNearest(point, math.sqrt(dist_sq), -1, (int(self._eu[slot]), int(self._ev[slot])), t)
+        return SwathNearest(point, dist, -1, (int(self._eu[slot]), int(self._ev[slot])), t)
 
-    def _nearest_slot(self, qx: float, qy: float) -> tuple[int, float, float]:
-        """(slot, t, squared distance) of the edge nearest to (qx, qy); edges must exist."""
-        if self._m >= self.SWATH_GRID_THRESHOLD and self.bounds is not None:
-            grid = self._swath_grid
-            if grid is None or self._m > 2 * grid.built_for:
-                grid = self._swath_grid = _SwathGrid(self)
-            found = grid.nearest(qx, qy)
-            if found is not None:
-                return found
-        return _nearest_among(self._ea[: self._m], self._eb[: self._m], qx, qy, None)
+    def nearest_edges(self, queries: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The nearest edge to each query point, exactly.
+
+        Args:
+            queries: (K, 2) array; the graph must have at least one edge.
+
+        Returns:
+            ``(slot, t, dist_sq)``, each of shape (K,): the nearest edge's slot (its ends
+            are ``edge_origins[slot]`` and ``edge_destinations[slot]``), the parameter of
+            the nearest point on it (0 at the origin), and the squared distance.
+
+        Small graphs (or graphs without bounds) scan every edge in one vectorised pass;
+        large ones ask a grid index for the edges near each query and scan only those,
+        falling back to the full scan for the queries the grid cannot certify.
+        """
+        m = self._m
+        if m < self.SWATH_GRID_THRESHOLD or self.bounds is None:
+            return _nearest_dense(self._ea[:m], self._eb[:m], queries)
+        index = self._swath_index
+        if index is None or index.needs_rebuild(m):
+            index = self._swath_index = _SwathIndex(self.bounds, m)
+        index.sync(self._ea[:m], self._eb[:m])
+        return index.nearest(self._ea[:m], self._eb[:m], queries)
 
     def get_nearest(self, state: Sequence[float], distance_computator: Any = None, tol: float = 1e-3) -> int:
         """Course interface: the vertex at the nearest point of the swath to ``state``.
@@ -487,6 +501,82 @@ class Tree(Graph):
         self._parent[child] = w
         return w
 
+    def add_children(
+        self,
+        attach: np.ndarray,
+        split_slot: np.ndarray,
+        split_t: np.ndarray,
+        split_xy: np.ndarray,
+        child_xy: np.ndarray,
+    ) -> np.ndarray:
+        """Add many children at once, each to a vertex or to a new vertex that splits an edge.
+
+        The result is the tree that adding them one by one, in order, would give (with
+        ``split_edge`` then ``add_child``), in a handful of vectorised steps. Several
+        children may split the same edge: its pieces are chained in order of t.
+
+        Args:
+            attach: (a,) the parent vertex of each child, or -1 to split an edge.
+            split_slot: (a,) where attach is -1, the edge slot to split (its geometry is
+                ``edge_origins[slot]`` -> ``edge_destinations[slot]``, parent to child).
+            split_t: (a,) the split parameter on that slot, in (0, 1), from its origin.
+            split_xy: (a, 2) the split points (``origin + t (destination - origin)``).
+            child_xy: (a, 2) the children's positions.
+
+        Returns:
+            (a,) the children's vertex ids.
+        """
+        count = len(attach)
+        splits = attach < 0
+        inc = 1 + splits
+        n0, m0 = self._n, self._m
+        added = int(inc.sum())
+        self._reserve(n0 + added, m0 + added)
+        offset = n0 + np.cumsum(inc) - inc
+        split_id = offset  # meaningful where splits
+        child_id = offset + splits
+        xy = self._xy
+        xy[split_id[splits]] = split_xy[splits]
+        xy[child_id] = child_xy
+        parent = self._parent
+        parent[child_id] = np.where(splits, split_id, attach)
+        if splits.any():
+            slot = split_slot[splits]
+            w = split_id[splits]
+            order = np.lexsort((split_t[splits], slot))
+            slot, w = slot[order], w[order]
+            first = np.zeros(len(slot), dtype=bool)
+            first[_run_starts(slot)] = True
+            last = np.roll(first, -1)
+            # Chain the pieces of each split edge: origin -> w_1 -> ... -> w_k -> destination.
+            parent[w] = np.where(first, self._eu[slot], np.roll(w, 1))
+            old_child = self._ev[slot[last]]
+            parent[old_child] = w[last]
+            self._eu[slot[last]] = w[last]
+            self._ea[slot[last]] = xy[w[last]]
+        # Every new vertex gets a new slot for the edge from its parent, in id order.
+        new = np.arange(n0, n0 + added)
+        slots = m0 + (new - n0)
+        self._child_slot[new] = slots
+        self._eu[slots] = parent[new]
+        self._ev[slots] = new
+        self._ea[slots] = xy[parent[new]]
+        self._eb[slots] = xy[new]
+        self._n = n0 + added
+        self._m = m0 + added
+        return child_id
+
+    def _reserve(self, vertices: int, edges: int) -> None:
+        """Grow the arrays so that they hold at least this many vertices and edges."""
+        while len(self._xy) < vertices:
+            self._xy = _grown(self._xy)
+            self._grow_vertex_arrays()
+        while len(self._eu) < edges:
+            self._eu = _grown(self._eu)
+            self._ev = _grown(self._ev)
+            self._ea = _grown(self._ea)
+            self._eb = _grown(self._eb)
+
     def neighbors(self, vid: int) -> list[int]:
         self._check_vertex(vid)
         children = np.flatnonzero(self._parent[: self._n] == vid).tolist()
@@ -596,102 +686,340 @@ def _grown(array: np.ndarray, fill: float | int | None = None) -> np.ndarray:
     return bigger
 
 
-def _nearest_among(ea: np.ndarray, eb: np.ndarray, qx: float, qy: float, slots: np.ndarray | None) -> tuple[int, float, float]:
-    """Nearest of the segments ea[i]-eb[i] to (qx, qy): (index or slots[index], t, dist^2)."""
-    ax = ea[:, 0]
-    ay = ea[:, 1]
-    dx = eb[:, 0] - ax
-    dy = eb[:, 1] - ay
-    wx = qx - ax
-    wy = qy - ay
+def _run_starts(keys: np.ndarray) -> np.ndarray:
+    """Indices at which a run of equal values begins in ``keys`` (grouped, e.g. sorted)."""
+    change = np.empty(len(keys), dtype=bool)
+    change[:1] = True
+    np.not_equal(keys[1:], keys[:-1], out=change[1:])
+    return np.flatnonzero(change)
+
+
+def _run_sizes(starts: np.ndarray, total: int) -> np.ndarray:
+    """Lengths of the runs that begin at ``starts`` in an array of ``total`` items."""
+    sizes = np.empty(len(starts), dtype=np.int64)
+    sizes[:-1] = starts[1:] - starts[:-1]
+    sizes[-1:] = total - starts[-1:]
+    return sizes
+
+
+def _nearest_dense(ea: np.ndarray, eb: np.ndarray, queries: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(slot, t, dist^2) of the nearest of the segments ea[i]-eb[i] to each query (K, 2)."""
+    count = len(queries)
+    slots = np.empty(count, dtype=np.int64)
+    ts = np.empty(count)
+    dist_sq = np.empty(count)
+    # Rows of queries per block, so that a block's (rows, m) temporaries stay moderate.
+    rows = max(1, (1 << 18) // max(len(ea), 1))
+    dx = (eb[:, 0] - ea[:, 0])[None, :]
+    dy = (eb[:, 1] - ea[:, 1])[None, :]
+    for start in range(0, count, rows):
+        q = queries[start : start + rows]
+        fx = ea[None, :, 0] - q[:, 0, None]
+        fy = ea[None, :, 1] - q[:, 1, None]
+        t, d = _projection(fx, fy, dx, dy)
+        best = np.argmin(d, axis=1)
+        pick = np.arange(len(q))
+        slots[start : start + rows] = best
+        ts[start : start + rows] = t[pick, best]
+        dist_sq[start : start + rows] = d[pick, best]
+    return slots, ts, dist_sq
+
+
+def _projection(fx: np.ndarray, fy: np.ndarray, dx: np.ndarray, dy: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Parameter and squared distance of the nearest point of segments a -> a + d to
+    points c, from the offsets f = a - c (component-wise, broadcast)."""
     len_sq = dx * dx + dy * dy
-    # Zero-length edges do not occur (the planner never adds them); guard anyway.
-    t = (wx * dx + wy * dy) / np.maximum(len_sq, 1e-300)
-    np.clip(t, 0.0, 1.0, out=t)
-    wx -= t * dx
-    wy -= t * dy
-    dist_sq = wx * wx + wy * wy
-    i = int(np.argmin(dist_sq))
-    return (i if slots is None else int(slots[i])), float(t[i]), float(dist_sq[i])
+    # Zero-length edges do not occur (planners never add them); the floor only keeps this defined.
+    t = -(fx * dx + fy * dy) / np.maximum(len_sq, 1e-300)
+    t = np.minimum(np.maximum(t, 0.0), 1.0)
+    ex = fx + t * dx
+    ey = fy + t * dy
+    return t, ex * ex + ey * ey
 
 
-class _SwathGrid:
-    """A uniform grid over a graph's bounds; each cell lists the edges that cross it.
+_BLOCK_OFFSETS = np.array([-1, 0, 1])
 
-    Queries look at rings of cells around the query point, nearest first, and stop as
-    soon as the best distance found cannot be beaten by anything outside the rings seen,
-    so the answer is exact. Built when the graph is large, rebuilt when its edge count
-    doubles (so cells stay small as the graph fills in); edges split later keep their old
-    cells, which still cover them.
+
+class _CellLists:
+    """A uniform grid whose cells list edge slots, kept as (cell, slot) pairs sorted by cell.
+
+    New registrations go to a small sorted "recent" array that is merged into the main
+    one when it has grown to a quarter of it, so registering is cheap and memory stays
+    proportional to the registrations however unevenly they fall. Gathering the slots of
+    many cells is a binary search per cell and one vectorised gather per level.
     """
 
-    MAX_RINGS = 6
+    def __init__(self, origin: tuple[float, float], cell: float, nx: int, ny: int):
+        self.origin = origin
+        self.cell = cell
+        self.nx = nx
+        self.ny = ny
+        self.counts = np.zeros(nx * ny, dtype=np.int64)
+        empty = np.empty(0, dtype=np.int64)
+        self.main_cells, self.main_slots = empty, empty
+        self.recent_cells, self.recent_slots = empty, empty
 
-    def __init__(self, graph: Graph):
-        (xmin, xmax), (ymin, ymax) = graph.bounds
-        m = graph._m
+    def insert(self, slots: np.ndarray, ea: np.ndarray, eb: np.ndarray) -> None:
+        """Register edge ``slots[i]`` (segment ea[i]-eb[i]) in every cell it crosses."""
+        owner, cells = grid_cells_on_segments(ea, eb, self.origin, self.cell, (self.nx, self.ny))
+        if cells.size == 0:
+            return
+        np.add.at(self.counts, cells, 1)
+        cells = np.concatenate((self.recent_cells, cells))
+        slots = np.concatenate((self.recent_slots, slots[owner]))
+        order = np.argsort(cells, kind="stable")
+        self.recent_cells, self.recent_slots = cells[order], slots[order]
+        if len(self.recent_cells) > max(1024, len(self.main_cells) // 4):
+            cells = np.concatenate((self.main_cells, self.recent_cells))
+            slots = np.concatenate((self.main_slots, self.recent_slots))
+            order = np.argsort(cells, kind="stable")
+            self.main_cells, self.main_slots = cells[order], slots[order]
+            self.recent_cells, self.recent_slots = self.recent_cells[:0], self.recent_slots[:0]
+
+    def gather(self, cells: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The slots listed in ``cells`` (a flat int array): (index into cells, slot) pairs,
+        grouped by ascending index."""
+        which_parts, slot_parts = [], []
+        for keys, values in ((self.main_cells, self.main_slots), (self.recent_cells, self.recent_slots)):
+            if keys.size == 0:
+                continue
+            low = np.searchsorted(keys, cells, side="left")
+            counts = np.searchsorted(keys, cells, side="right") - low
+            total = int(counts.sum())
+            if total == 0:
+                continue
+            which = np.repeat(np.arange(len(cells)), counts)
+            within = np.arange(total) - np.repeat(np.cumsum(counts) - counts, counts)
+            which_parts.append(which)
+            slot_parts.append(values[low[which] + within])
+        if not which_parts:
+            empty = np.empty(0, dtype=np.int64)
+            return empty, empty
+        if len(which_parts) == 1:
+            return which_parts[0], slot_parts[0]
+        which = np.concatenate(which_parts)
+        order = np.argsort(which, kind="stable")
+        return which[order], np.concatenate(slot_parts)[order]
+
+
+class _SwathIndex:
+    """A grid over a graph's edges, for exact nearest-edge queries in bulk.
+
+    Every edge is registered in every cell it crosses, on a fine grid of about one edge
+    per cell; blocks of F x F fine cells form a coarse grid of at most a few hundred
+    cells that only counts what its fine cells hold. New edges are registered as they
+    come (:meth:`sync`); an edge split later keeps its registration, which still covers
+    its pieces, and distances always use the slots' current geometry, so the answers stay
+    exact. When the graph has grown fourfold the index is rebuilt with finer cells.
+
+    A query first looks at the 3 x 3 fine cells around it: the nearest edge found there
+    is the true nearest if it is no farther than that block's border. The others (queries
+    far from every edge) use branch and bound: the nearest non-empty fine cell of the
+    nearest non-empty coarse cell gives an upper bound, then every fine cell that could
+    beat it, found through the coarse cells that could, is scanned.
+    """
+
+    COARSE_SIDE = 16
+
+    def __init__(self, bounds: tuple[tuple[float, float], tuple[float, float]], m: int):
+        (xmin, xmax), (ymin, ymax) = bounds
         width = max(xmax - xmin, 1e-12)
         height = max(ymax - ymin, 1e-12)
-        self.cell = max(math.sqrt(width * height / m), 1e-9 * max(width, height))
-        self.origin = (xmin, ymin)
-        self.nx = max(1, int(math.ceil(width / self.cell)))
-        self.ny = max(1, int(math.ceil(height / self.cell)))
-        self.cells: list[list[int]] = [[] for _ in range(self.nx * self.ny)]
-        self.graph = graph
-        self.built_for = m
-        for slot in range(m):
-            self.insert(slot, graph._ea[slot], graph._eb[slot])
+        h = max(math.sqrt(width * height / max(m, 1)), 1e-9 * max(width, height))
+        nx, ny = max(1, math.ceil(width / h)), max(1, math.ceil(height / h))
+        self.fine = _CellLists((xmin, ymin), h, nx, ny)
+        self.factor = max(1, math.ceil(max(nx, ny) / self.COARSE_SIDE))
+        self.cnx = math.ceil(nx / self.factor)
+        self.cny = math.ceil(ny / self.factor)
+        self.coarse_counts = np.zeros(self.cnx * self.cny, dtype=np.int64)
+        fine_i = np.arange(nx * ny) % nx
+        fine_j = np.arange(nx * ny) // nx
+        self.coarse_of_fine = (fine_j // self.factor) * self.cnx + fine_i // self.factor
+        # Offsets of the fine cells inside a coarse cell.
+        a, b = np.meshgrid(np.arange(self.factor), np.arange(self.factor), indexing="ij")
+        self.sub_i = a.ravel()
+        self.sub_j = b.ravel()
+        self.registered = 0
+        self.built_for = max(m, 1)
 
-    def insert(self, slot: int, a: np.ndarray, b: np.ndarray) -> None:
-        """Register edge ``slot`` (segment a-b) in every cell it crosses."""
-        cells = self.cells
-        for c in grid_cells_on_segment(a, b, self.origin, self.cell, (self.nx, self.ny)).tolist():
-            cells[c].append(slot)
+    def needs_rebuild(self, m: int) -> bool:
+        """Whether the graph has outgrown the cell size chosen for it."""
+        return m > 4 * self.built_for
 
-    def nearest(self, qx: float, qy: float) -> tuple[int, float, float] | None:
-        """(slot, t, dist^2) of the nearest edge, or None to ask for a full scan."""
-        x0, y0 = self.origin
-        h = self.cell
-        ci = min(max(int((qx - x0) / h), 0), self.nx - 1)
-        cj = min(max(int((qy - y0) / h), 0), self.ny - 1)
-        best: tuple[int, float, float] | None = None
-        ea, eb = self.graph._ea, self.graph._eb
-        for k in range(self.MAX_RINGS + 1):
-            slots = self._ring(ci, cj, k)
-            if slots:
-                idx = np.unique(np.fromiter(slots, dtype=np.int64))
-                found = _nearest_among(ea[idx], eb[idx], qx, qy, idx)
-                if best is None or found[2] < best[2]:
-                    best = found
-            if best is not None:
-                # Anything not yet seen lies outside the (2k+1)^2 block around (ci, cj).
-                bound = math.inf
-                if ci - k > 0:
-                    bound = min(bound, qx - (x0 + (ci - k) * h))
-                if ci + k + 1 < self.nx:
-                    bound = min(bound, x0 + (ci + k + 1) * h - qx)
-                if cj - k > 0:
-                    bound = min(bound, qy - (y0 + (cj - k) * h))
-                if cj + k + 1 < self.ny:
-                    bound = min(bound, y0 + (cj + k + 1) * h - qy)
-                if bound == math.inf or (bound > 0 and best[2] <= bound * bound):
-                    return best
-        return None
+    def sync(self, ea: np.ndarray, eb: np.ndarray) -> None:
+        """Register the slots added since the last call (all slots below len(ea))."""
+        m = len(ea)
+        if m > self.registered:
+            before = self.fine.counts.copy()
+            self.fine.insert(np.arange(self.registered, m), ea[self.registered :], eb[self.registered :])
+            changed = np.flatnonzero(self.fine.counts != before)
+            np.add.at(self.coarse_counts, self.coarse_of_fine[changed], self.fine.counts[changed] - before[changed])
+            self.registered = m
 
-    def _ring(self, ci: int, cj: int, k: int) -> list[int]:
-        """Edge slots listed in the cells at Chebyshev distance exactly k from (ci, cj)."""
-        cells, nx, ny = self.cells, self.nx, self.ny
-        if k == 0:
-            return cells[cj * nx + ci]
-        out: list[int] = []
-        i0, i1 = max(ci - k, 0), min(ci + k, nx - 1)
-        for j in (cj - k, cj + k):
-            if 0 <= j < ny:
-                row = j * nx
-                for i in range(i0, i1 + 1):
-                    out.extend(cells[row + i])
-        for i in (ci - k, ci + k):
-            if 0 <= i < nx:
-                for j in range(max(cj - k + 1, 0), min(cj + k - 1, ny - 1) + 1):
-                    out.extend(cells[j * nx + i])
-        return out
+    def nearest(self, ea: np.ndarray, eb: np.ndarray, queries: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(slot, t, dist^2) of the nearest edge to each query; see :meth:`Graph.nearest_edges`."""
+        count = len(queries)
+        best_slot = np.zeros(count, dtype=np.int64)
+        best_t = np.zeros(count)
+        best_d = np.full(count, np.inf)
+        grid = self.fine
+        x0, y0 = grid.origin
+        h = grid.cell
+        ci = grid_index(queries[:, 0], x0, h, grid.nx)
+        cj = grid_index(queries[:, 1], y0, h, grid.ny)
+        offsets = _BLOCK_OFFSETS
+        bi = ci[:, None, None] + offsets[None, :, None]
+        bj = cj[:, None, None] + offsets[None, None, :]
+        valid = ((bi >= 0) & (bi < grid.nx) & (bj >= 0) & (bj < grid.ny)).reshape(count, 9)
+        block = (bj * grid.nx + bi).reshape(count, 9)
+        rows, cols = np.nonzero(valid)
+        which, slots = grid.gather(block[rows, cols])
+        _improve(ea, eb, queries, rows[which], slots, best_slot, best_t, best_d)
+        # Certified if nothing unseen can be nearer: the block's border (beyond the grid's
+        # walls there is nothing) is at least that far away.
+        gap = np.minimum.reduce(
+            [
+                np.where(ci > 1, queries[:, 0] - (x0 + (ci - 1) * h), np.inf),
+                np.where(ci + 2 < grid.nx, x0 + (ci + 2) * h - queries[:, 0], np.inf),
+                np.where(cj > 1, queries[:, 1] - (y0 + (cj - 1) * h), np.inf),
+                np.where(cj + 2 < grid.ny, y0 + (cj + 2) * h - queries[:, 1], np.inf),
+            ]
+        )
+        unsure = np.flatnonzero(~(best_d <= gap * gap))
+        if unsure.size:
+            self._branch_and_bound(ea, eb, queries, unsure, best_slot, best_t, best_d)
+        return best_slot, best_t, best_d
+
+    def _box_distance_sq(self, q: np.ndarray, i: np.ndarray, j: np.ndarray, side: float, nx: int, ny: int) -> np.ndarray:
+        """Squared distance from points q (.., 2) to grid boxes (i, j) of the given side;
+        border boxes reach to infinity (the grid maps everything beyond into them)."""
+        x0, y0 = self.fine.origin
+        lo_x = np.where(i == 0, -np.inf, x0 + i * side)
+        hi_x = np.where(i == nx - 1, np.inf, x0 + (i + 1) * side)
+        lo_y = np.where(j == 0, -np.inf, y0 + j * side)
+        hi_y = np.where(j == ny - 1, np.inf, y0 + (j + 1) * side)
+        dx = np.maximum(np.maximum(lo_x - q[..., 0], q[..., 0] - hi_x), 0.0)
+        dy = np.maximum(np.maximum(lo_y - q[..., 1], q[..., 1] - hi_y), 0.0)
+        return dx * dx + dy * dy
+
+    def _fine_cells(self, q: np.ndarray, coarse: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """For points q (p, 2) and one coarse cell each: the non-empty fine cells inside it,
+        as (index into q, fine cell id, squared distance from the point)."""
+        grid = self.fine
+        fi = (coarse % self.cnx)[:, None] * self.factor + self.sub_i[None, :]
+        fj = (coarse // self.cnx)[:, None] * self.factor + self.sub_j[None, :]
+        inside = (fi < grid.nx) & (fj < grid.ny)
+        cell = np.where(inside, fj * grid.nx + fi, 0)
+        rows, cols = np.nonzero(inside & (grid.counts[cell] > 0))
+        fi, fj = fi[rows, cols], fj[rows, cols]
+        lower = self._box_distance_sq(q[rows], fi, fj, grid.cell, grid.nx, grid.ny)
+        return rows, cell[rows, cols], lower
+
+    def _branch_and_bound(self, ea, eb, queries, which, best_slot, best_t, best_d) -> None:
+        """Exact nearest edges for the queries ``which``, found through the coarse cells."""
+        q = queries[which]
+        ci = np.arange(self.cnx * self.cny) % self.cnx
+        cj = np.arange(self.cnx * self.cny) // self.cnx
+        side = self.fine.cell * self.factor
+        lower = self._box_distance_sq(q[:, None, :], ci[None, :], cj[None, :], side, self.cnx, self.cny)
+        lower = np.where(self.coarse_counts[None, :] > 0, lower, np.inf)
+        # Upper bound: the nearest non-empty fine cell of the nearest non-empty coarse cell.
+        rows, cells, fine_lower = self._fine_cells(q, np.argmin(lower, axis=1))
+        if rows.size:
+            order = np.lexsort((fine_lower, rows))
+            first = order[_run_starts(rows[order])]
+            owner, slots = self.fine.gather(cells[first])
+            _improve(ea, eb, queries, which[rows[first][owner]], slots, best_slot, best_t, best_d)
+        # Then every fine cell, in every coarse cell, that could hold something nearer.
+        rows, coarse = np.nonzero(lower < best_d[which][:, None])
+        sub, cells, fine_lower = self._fine_cells(q[rows], coarse)
+        owner_row = rows[sub]
+        keep = fine_lower < best_d[which][owner_row]
+        owner, slots = self.fine.gather(cells[keep])
+        _improve(ea, eb, queries, which[owner_row[keep][owner]], slots, best_slot, best_t, best_d)
+
+
+def _improve(ea, eb, queries, owner, slots, best_slot, best_t, best_d) -> None:
+    """Improve best_* of the queries ``owner`` (ascending) with the candidate edges ``slots``."""
+    if owner.size == 0:
+        return
+    origin = ea[slots]
+    t, d = _projection(origin[:, 0] - queries[owner, 0], origin[:, 1] - queries[owner, 1], eb[slots, 0] - origin[:, 0], eb[slots, 1] - origin[:, 1])
+    _keep_minimum(owner, slots, t, d, best_slot, best_t, best_d)
+
+
+def _keep_minimum(owner: np.ndarray, slots: np.ndarray, t: np.ndarray, d: np.ndarray, best_slot: np.ndarray, best_t: np.ndarray, best_d: np.ndarray) -> None:
+    """For candidates grouped by ascending ``owner``, improve each owner's best_* with its nearest."""
+    starts = _run_starts(owner)
+    group_min = np.minimum.reduceat(d, starts)
+    rank = np.repeat(np.arange(len(starts)), _run_sizes(starts, len(owner)))
+    hit = np.flatnonzero(d == group_min[rank])
+    first = hit[_run_starts(rank[hit])]
+    groups = owner[starts]
+    better = d[first] < best_d[groups]
+    groups, first = groups[better], first[better]
+    best_slot[groups] = slots[first]
+    best_t[groups] = t[first]
+    best_d[groups] = d[first]
+
+
+# ------------------------------------------------------------------- two trees
+class TreePair:
+    """The two trees of a bidirectional planner (``planning.rrt_connect``), drawn and counted as one.
+
+    Args:
+        start_tree: the tree rooted at q_I (root id ``start_root``).
+        goal_tree: the tree rooted at q_G (root id ``goal_root``).
+
+    Attributes:
+        connection: ``(start_vertex, goal_vertex)`` once the trees meet: the ids, one per
+            tree, of the two ends of the joining segment (the same point when the goal
+            tree reached the start tree's vertex exactly); None while they are apart.
+    """
+
+    def __init__(self, start_tree: Tree, goal_tree: Tree, start_root: int = 0, goal_root: int = 0):
+        self.start_tree = start_tree
+        self.goal_tree = goal_tree
+        self.start_root = int(start_root)
+        self.goal_root = int(goal_root)
+        self.connection: tuple[int, int] | None = None
+
+    def __len__(self) -> int:
+        return self.num_vertices()
+
+    def num_vertices(self) -> int:
+        """Vertices in both trees together."""
+        return self.start_tree.num_vertices() + self.goal_tree.num_vertices()
+
+    def num_edges(self) -> int:
+        """Edges in both trees together (the joining segment is not an edge of either)."""
+        return self.start_tree.num_edges() + self.goal_tree.num_edges()
+
+    @property
+    def vertices(self) -> np.ndarray:
+        """(n, 2) array: the start tree's vertices, then the goal tree's (a copy)."""
+        return np.concatenate((self.start_tree.vertices, self.goal_tree.vertices))
+
+    def get_path(self) -> list[tuple[float, float]]:
+        """q_I ... meeting point ... q_G as (x, y) tuples of floats; [] if the trees have not met."""
+        if self.connection is None:
+            return []
+        start_vertex, goal_vertex = self.connection
+        head = self.start_tree.get_path(self.start_root, start_vertex)
+        tail = self.goal_tree.get_path(self.goal_root, goal_vertex)[::-1]
+        if head and tail and head[-1] == tail[0]:
+            tail = tail[1:]
+        return head + tail
+
+    def draw(self, ax: Any, start_color: str = "tab:blue", goal_color: str = "tab:orange", vertex_size: float = 4.0, linewidth: float = 0.6, alpha: float = 1.0, zorder: float = 1.0, **_: Any) -> None:
+        """Draw both trees on a matplotlib axis (one ``LineCollection`` each), in two colours.
+
+        Extra keywords meant for :meth:`Graph.draw` (``vertex_color``, ``edge_color``,
+        ``label``) are accepted and ignored, so code that draws a single tree also draws a pair.
+        """
+        self.start_tree.draw(ax, vertex_color=start_color, edge_color=start_color, vertex_size=vertex_size, linewidth=linewidth, alpha=alpha, label="tree from qI", zorder=zorder)
+        self.goal_tree.draw(ax, vertex_color=goal_color, edge_color=goal_color, vertex_size=vertex_size, linewidth=linewidth, alpha=alpha, label="tree from qG", zorder=zorder)
+        if self.connection is not None:
+            a = self.start_tree.get_vertex(self.connection[0])
+            b = self.goal_tree.get_vertex(self.connection[1])
+            ax.plot([a[0], b[0]], [a[1], b[1]], color=goal_color, linewidth=linewidth, alpha=alpha, zorder=zorder)

@@ -21,6 +21,7 @@ from numbers import Integral, Real
 from typing import Any, Sequence
 
 import numpy as np
+import numpy.random  # noqa: F401  (numpy imports it lazily: pay that at import, not in plan())
 
 from graph import Graph
 from motion_plan import apply_motions, format_motions, motion_parameterisation, motions_from_path

@@ -16,7 +16,14 @@ from typing import Any, Iterable, Sequence
 import numpy as np
 from numpy.typing import ArrayLike
 
-from geometry import first_contact, grid_cells_on_segment, point_segment_distance_sq
+from geometry import (
+    entering_parameter,
+    first_contact,
+    grid_cells_on_segments,
+    grid_index,
+    point_segment_distance_sq,
+    segment_offset_distance_sq,
+)
 
 __all__ = [
     "Obstacle",
@@ -61,9 +68,9 @@ class CircularObstacle(Obstacle):
     def get_boundary(self, num_points: int = 64) -> list[tuple[float, float]]:
         """``num_points + 1`` points around the circle, the first repeated at the end."""
         theta = np.linspace(0.0, 2.0 * math.pi, num_points + 1)
-        xs = self.x + self.r * np.cos(theta)
-        ys = self.y + self.r * np.sin(theta)
-        return list(zip(xs.tolist(), ys.tolist()))
+        points = list(zip((self.x + self.r * np.cos(theta)).tolist(), (self.y + self.r * np.sin(theta)).tolist()))
+        points[-1] = points[0]  # closed exactly, not up to the rounding of cos(2 pi)
+        return points
 
     def __repr__(self) -> str:
         return f"CircularObstacle(x={self.x!r}, y={self.y!r}, r={self.r!r})"
@@ -196,6 +203,7 @@ class DiskObstacleSet:
         self.radii = radii[keep].copy()
         self.radii_sq = self.radii**2
         self.padded_radii = self.radii + self.padding
+        self.padded_sq = self.padded_radii**2
         self._grid = _ObstacleGrid(self) if len(self.radii) > self.GRID_THRESHOLD else None
 
     @classmethod
@@ -241,7 +249,9 @@ class DiskObstacleSet:
         """
         if self._grid is None:
             return slice(None)
-        return self._grid.candidates(float(a[0]), float(a[1]), float(b[0]), float(b[1]))
+        start = np.asarray(a, dtype=float)[None, :2]
+        end = np.asarray(b, dtype=float)[None, :2]
+        return self._grid.pairs(start, end)[1]
 
     def segment_clearance_sq(self, a: Sequence[float], b: Sequence[float]) -> np.ndarray:
         """Squared distance from the closed segment a-b to each nearby centre, minus R^2.
@@ -267,32 +277,76 @@ class DiskObstacleSet:
     def stopping_parameter(self, a: np.ndarray, b: np.ndarray) -> float:
         """How far along a-b the planner may go: 1.0 if all of it, else t in [0, 1).
 
-        ``a`` and ``b`` are arrays of shape (2,). The motion stops where it would enter a
-        padded disk, so every point it passes keeps at least ``padding`` from every
-        obstacle, with two exceptions that keep configurations near an obstacle usable: a
-        motion may leave a padded disk it starts in, and may end at a point ``b`` inside
-        padded disks provided the whole segment clears them unpadded (so a goal within
-        ``padding`` of an obstacle stays reachable). ``a`` must itself be collision-free.
-
-        Returns 1.0 exactly when the whole closed segment may be driven; the planner then
-        adds ``b`` itself.
+        The single-segment form of :meth:`stopping_parameters`.
         """
-        near = self.near_segment(a, b)
-        centres = self.centres[near]
-        t = first_contact(a, b, centres, self.padded_radii[near])
-        hit = np.flatnonzero(t <= 1.0)
-        if hit.size == 0:
-            return 1.0
+        start = np.asarray(a, dtype=float)[None, :2]
+        end = np.asarray(b, dtype=float)[None, :2]
+        return float(self.stopping_parameters(start, end)[0])
+
+    def stopping_parameters(self, starts: np.ndarray, ends: np.ndarray) -> np.ndarray:
+        """How far each motion starts[i] -> ends[i] may go: 1.0 (all of it) or t in [0, 1).
+
+        Args:
+            starts, ends: (K, 2) arrays; every start must be collision-free.
+
+        Returns:
+            (K,) array. A motion stops where it would enter a padded disk, so every point
+            it passes keeps at least ``padding`` from every obstacle, with two exceptions
+            that keep configurations near an obstacle usable: a motion may leave a padded
+            disk it starts in, and may end at a point inside padded disks provided the
+            whole segment clears them unpadded (so a goal within ``padding`` of an
+            obstacle stays reachable). 1.0 means the whole closed segment may be driven.
+
+        One vectorised pass: all (segment, disk) pairs for a small set, or the pairs the
+        grid finds near each segment for a large one.
+        """
+        starts = np.asarray(starts, dtype=float)
+        ends = np.asarray(ends, dtype=float)
+        count = len(starts)
+        result = np.ones(count)
+        if len(self) == 0 or count == 0:
+            return result
+        delta = ends - starts
+        if self._grid is None:
+            # Dense: segments along axis 0, disks along axis 1.
+            fx = starts[:, 0, None] - self.centres[None, :, 0]
+            fy = starts[:, 1, None] - self.centres[None, :, 1]
+            dx = delta[:, 0, None]
+            dy = delta[:, 1, None]
+            padded_sq = self.padded_sq[None, :]
+        else:
+            seg, disk = self._grid.pairs(starts, ends)
+            if seg.size == 0:
+                return result
+            fx = starts[seg, 0] - self.centres[disk, 0]
+            fy = starts[seg, 1] - self.centres[disk, 1]
+            dx = delta[seg, 0]
+            dy = delta[seg, 1]
+            padded_sq = self.padded_sq[disk]
+        t = entering_parameter(fx, fy, dx, dy, padded_sq)
+        hit = t <= 1.0
+        if not hit.any():
+            return result
         # Ending inside the padded disks it enters is allowed if it clears them unpadded;
-        # otherwise the motion stops at the first padded entry, such disks included.
-        hit_centres = centres[hit]
-        end_offset = hit_centres - b
-        padded_sq = self.padded_radii[near][hit] ** 2
-        if np.all(np.einsum("ij,ij->i", end_offset, end_offset) < padded_sq) and np.all(
-            point_segment_distance_sq(hit_centres, a, b) > self.radii_sq[near][hit]
-        ):
-            return 1.0
-        return float(t[hit].min())
+        # otherwise the motion stops at its first padded entry, such disks included.
+        hit_idx = np.nonzero(hit)
+        hit_seg = hit_idx[0] if self._grid is None else seg[hit_idx]
+        hit_disk = hit_idx[1] if self._grid is None else disk[hit_idx]
+        hfx = starts[hit_seg, 0] - self.centres[hit_disk, 0]
+        hfy = starts[hit_seg, 1] - self.centres[hit_disk, 1]
+        hdx = delta[hit_seg, 0]
+        hdy = delta[hit_seg, 1]
+        ex = hfx + hdx
+        ey = hfy + hdy
+        excused = (ex * ex + ey * ey < self.padded_sq[hit_disk]) & (
+            segment_offset_distance_sq(hfx, hfy, hdx, hdy) > self.radii_sq[hit_disk]
+        )
+        first = np.full(count, np.inf)
+        np.minimum.at(first, hit_seg, t[hit_idx])
+        blocked = np.zeros(count, dtype=bool)
+        blocked[hit_seg[~excused]] = True
+        result[blocked] = first[blocked]
+        return result
 
 
 class _ObstacleGrid:
@@ -320,10 +374,10 @@ class _ObstacleGrid:
         self.nx = max(1, int(math.ceil(width / cell)))
         self.ny = max(1, int(math.ceil(height / cell)))
         reach = reach + 1e-7 * cell  # absorbs rounding in the cell arithmetic
-        ix0 = np.clip(np.floor((obstacles.centres[:, 0] - reach - xmin) / cell), 0, self.nx - 1).astype(np.int64)
-        ix1 = np.clip(np.floor((obstacles.centres[:, 0] + reach - xmin) / cell), 0, self.nx - 1).astype(np.int64)
-        iy0 = np.clip(np.floor((obstacles.centres[:, 1] - reach - ymin) / cell), 0, self.ny - 1).astype(np.int64)
-        iy1 = np.clip(np.floor((obstacles.centres[:, 1] + reach - ymin) / cell), 0, self.ny - 1).astype(np.int64)
+        ix0 = grid_index(obstacles.centres[:, 0] - reach, xmin, cell, self.nx)
+        ix1 = grid_index(obstacles.centres[:, 0] + reach, xmin, cell, self.nx)
+        iy0 = grid_index(obstacles.centres[:, 1] - reach, ymin, cell, self.ny)
+        iy1 = grid_index(obstacles.centres[:, 1] + reach, ymin, cell, self.ny)
         spans_x = ix1 - ix0 + 1
         spans_y = iy1 - iy0 + 1
         counts = spans_x * spans_y
@@ -338,16 +392,19 @@ class _ObstacleGrid:
         self.starts = np.searchsorted(cell_id[order], np.arange(self.nx * self.ny + 1))
         self.counts = np.diff(self.starts)
 
-    def candidates(self, ax: float, ay: float, bx: float, by: float) -> np.ndarray:
-        """Indices of the disks listed in the cells the segment passes through (may repeat)."""
-        cells = grid_cells_on_segment((ax, ay), (bx, by), (self.x0, self.y0), self.cell, (self.nx, self.ny))
-        if cells.size == 1:
-            c = cells[0]
-            return self.items[self.starts[c] : self.starts[c + 1]]
+    def pairs(self, starts: np.ndarray, ends: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(segment index, disk index) pairs for the segments starts[i] -> ends[i].
+
+        Every disk listed in a cell a segment crosses is paired with it (a disk may be
+        paired with the same segment more than once): a superset of the disks within
+        padded distance of the segment.
+        """
+        seg, cells = grid_cells_on_segments(starts, ends, (self.x0, self.y0), self.cell, (self.nx, self.ny))
         counts = self.counts[cells]
         total = int(counts.sum())
         if total == 0:
-            return self.items[:0]
+            empty = np.empty(0, dtype=np.int64)
+            return empty, empty
         # CSR gather without a Python loop: item positions start[c] .. start[c] + count[c].
         first = np.repeat(self.starts[cells] - (np.cumsum(counts) - counts), counts)
-        return self.items[first + np.arange(total)]
+        return np.repeat(seg, counts), self.items[first + np.arange(total)]
