@@ -1000,6 +1000,12 @@ class TreePair:
         """(n, 2) array: the start tree's vertices, then the goal tree's (a copy)."""
         return np.concatenate((self.start_tree.vertices, self.goal_tree.vertices))
 
+    def get_edges(self) -> list[tuple[int, int]]:
+        """Every edge of both trees as ``(u, v)`` ids into :attr:`vertices` (the goal tree's
+        ids shifted by the start tree's size)."""
+        shift = self.start_tree.num_vertices()
+        return self.start_tree.get_edges() + [(u + shift, v + shift) for u, v in self.goal_tree.get_edges()]
+
     def get_path(self) -> list[tuple[float, float]]:
         """q_I ... meeting point ... q_G as (x, y) tuples of floats; [] if the trees have not met."""
         if self.connection is None:

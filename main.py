@@ -3,6 +3,7 @@
     python main.py                          # the course's example, figure on screen
     python main.py --save out.png           # ... saved instead
     python main.py --world examples/forest.json --seed 3 --pr 0.05
+    python main.py --world examples/narrow_gap.json --algorithm rrt_connect --shortcut
     python main.py --two-robots --animate swap.gif   # two robots on a grid (multirobot.py)
     python main.py --world examples/bug_trap.json --animate run.gif   # tree growing, then the robot
 
@@ -30,6 +31,8 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--pr", type=float, default=0.1, help="goal-sampling probability in [0, 1] (default 0.1)")
     parser.add_argument("--max-iterations", type=int, default=None, help="iteration limit (default: the planner's)")
     parser.add_argument("--time-limit", type=float, default=None, help="time limit in seconds (default: the planner's)")
+    parser.add_argument("--algorithm", metavar="NAME", default="rrt", help="planner: rrt (default), rrt_connect or prm")
+    parser.add_argument("--shortcut", action="store_true", help="shorten the path found by exact shortcutting")
     parser.add_argument("--save", metavar="FILE.png", help="save the figure there instead of showing it")
     parser.add_argument("--two-robots", action="store_true", help="plan the two-robot grid example instead (see README)")
     parser.add_argument("--animate", metavar="FILE.gif", help="also write an animation (with --two-robots: of the two robots)")
@@ -61,11 +64,17 @@ def format_path(path: Sequence[Sequence[float]]) -> str:
     return " -> ".join(f"({x!r}, {y!r})" for x, y in path)
 
 
+def _planner_label(args: argparse.Namespace) -> str:
+    """The planner's name for figure titles, e.g. "RRT, pr 0.1" or "PRM + shortcut"."""
+    name = {"rrt": f"RRT, pr {args.pr:g}", "rrt_connect": "RRT-Connect", "prm": "PRM"}.get(args.algorithm, args.algorithm)
+    return name + (" + shortcut" if args.shortcut else "")
+
+
 def plan_world(world: World, args: argparse.Namespace):
     """Build the planner for ``world`` from the options and run it; returns (planner, G, p)."""
     from midterm import CircularMobileRobotPathPlanning
 
-    options = {"pr": args.pr, "seed": args.seed}
+    options = {"pr": args.pr, "seed": args.seed, "algorithm": args.algorithm, "shortcut": args.shortcut}
     if args.max_iterations is not None:
         options["max_iterations"] = args.max_iterations
     if args.time_limit is not None:
@@ -112,7 +121,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         matplotlib.use("Agg")
         from animation import write_plan_animation
 
-        title = f"{world.name}: RRT, seed {args.seed}, pr {args.pr:g}"
+        title = f"{world.name}: {_planner_label(args)}, seed {args.seed}"
         write_plan_animation(args.animate, world.robot_radius, world.Xmax, world.Ymax, world.obstacles, world.qI, world.qG, G, p, motions, title=title, progress=sys.stderr)
         print(f"animation saved to {args.animate}")
         if args.save is None:
@@ -126,7 +135,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     from draw_cspace import draw_plan
 
     fig, ax = plt.subplots(figsize=(8, 8 * world.Ymax / world.Xmax + 0.5))
-    title = f"{world.name}: RRT, seed {args.seed}, pr {args.pr:g}" + ("" if p else " (no path)")
+    title = f"{world.name}: {_planner_label(args)}, seed {args.seed}" + ("" if p else " (no path)")
     draw_plan(ax, world.robot_radius, world.Xmax, world.Ymax, world.obstacles, world.qI, world.qG, G, p, title=title)
     fig.tight_layout()
     if show:

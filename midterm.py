@@ -17,24 +17,31 @@ Example (the course's)::
 from __future__ import annotations
 
 import math
+import time
 from numbers import Integral, Real
 from typing import Any, Sequence
 
 import numpy as np
 import numpy.random  # noqa: F401  (numpy imports it lazily: pay that at import, not in plan())
 
-from graph import Graph
+from graph import Graph, TreePair
 from motion_plan import apply_motions, format_motions, motion_parameterisation, motions_from_path
 from obstacle import parse_circular_obstacles
 from planning import (
     DiskCollisionChecker,
     EuclideanDistanceComputator,
     PlannerResult,
+    ProbabilisticRoadmap,
     StraightEdgeCreator,
+    path_length,
+    prm,
     rrt,
+    rrt_connect,
+    shortcut_path,
 )
 
 __all__ = [
+    "ALGORITHMS",
     "CircularMobileRobotPathPlanning",
     "DEFAULT_MAX_ITERATIONS",
     "DEFAULT_TIME_LIMIT",
@@ -48,6 +55,8 @@ __all__ = [
 DEFAULT_MAX_ITERATIONS = 200_000
 #: time limit in seconds of :meth:`CircularMobileRobotPathPlanning.plan` by default
 DEFAULT_TIME_LIMIT = 10.0
+#: the planners behind ``algorithm=``: single-tree RRT, balanced bidirectional RRT, PRM
+ALGORITHMS = ("rrt", "rrt_connect", "prm")
 
 
 def _real(value: Any, what: str) -> float:
@@ -83,6 +92,12 @@ class CircularMobileRobotPathPlanning:
             default ``1e-9 * max(Xmax, Ymax)``).
         tol: nearest points closer than this to a vertex use the vertex, and motions
             shorter than this are dropped (default ``1e-7 * max(Xmax, Ymax)``).
+        algorithm: ``"rrt"`` (:func:`planning.rrt`), ``"rrt_connect"``
+            (:func:`planning.rrt_connect`, two trees; ``pr`` is not used) or ``"prm"``
+            (:func:`planning.prm`; the roadmap is built at the first ``plan`` and kept
+            for later calls on this object, growing when a query needs it).
+        shortcut: shorten every path found with :func:`planning.shortcut_path` (exact;
+            ``last_result.details`` then holds the lengths before and after).
 
     Raises:
         TypeError, ValueError: for bad input, naming what is wrong.
@@ -104,6 +119,8 @@ class CircularMobileRobotPathPlanning:
         time_limit: float | None = DEFAULT_TIME_LIMIT,
         clearance: float | None = None,
         tol: float | None = None,
+        algorithm: str = "rrt",
+        shortcut: bool = False,
     ):
         self.robot_radius = _finite(robot_radius, "robot_radius")
         if self.robot_radius < 0:
@@ -153,6 +170,16 @@ class CircularMobileRobotPathPlanning:
         self.edge_creator = StraightEdgeCreator(0.1 * min(self.Xmax, self.Ymax) / 10)
         self.distance_computator = EuclideanDistanceComputator()
         self.collision_checker = DiskCollisionChecker(r, self.Xmax, self.Ymax, self.obstacles, self.clearance)
+        if not isinstance(algorithm, str):
+            raise TypeError(f"algorithm must be a str, one of {', '.join(map(repr, ALGORITHMS))}; got {algorithm!r}")
+        if algorithm not in ALGORITHMS:
+            raise ValueError(f"unknown algorithm {algorithm!r}: choose one of {', '.join(map(repr, ALGORITHMS))}")
+        if not isinstance(shortcut, (bool, np.bool_)):
+            raise TypeError(f"shortcut must be True or False, got {shortcut!r}")
+        self.algorithm = algorithm
+        self.shortcut = bool(shortcut)
+        #: the PRM roadmap (algorithm="prm"), made by the first plan() and kept
+        self.roadmap: ProbabilisticRoadmap | None = None
         self.last_result: PlannerResult | None = None
 
     # ----------------------------------------------------------------- checks
@@ -182,17 +209,20 @@ class CircularMobileRobotPathPlanning:
         return values
 
     # --------------------------------------------------------------- planning
-    def plan(self, qI: Sequence[float], qG: Sequence[float]) -> tuple[Graph, list[tuple[float, float]]]:
+    def plan(self, qI: Sequence[float], qG: Sequence[float]) -> tuple[Graph | TreePair, list[tuple[float, float]]]:
         """Plan a collision-free path of centre positions from qI to qG.
 
         Args:
             qI, qG: ``(x, y)`` or ``(x, y, theta)``; only the positions are planned.
 
         Returns:
-            ``(G, p)``: the search tree (``G.draw(ax)`` draws it) and the path as a list
-            of ``(x, y)`` tuples of floats with ``p[0]`` = qI's position and ``p[-1]`` =
-            qG's, exactly; every straight segment of p is collision-free (exact check).
-            No path within the limits: ``(G, [])``; ``last_result`` says why.
+            ``(G, p)``: what the planner built (``G.draw(ax)`` draws it: the tree for
+            ``"rrt"``, both trees for ``"rrt_connect"``, the roadmap for ``"prm"``) and
+            the path as a list of ``(x, y)`` tuples of floats with ``p[0]`` = qI's
+            position and ``p[-1]`` = qG's, exactly; every straight segment of p is
+            collision-free (exact check). No path within the limits: ``(G, [])``;
+            ``last_result`` says why (for ``"prm"``: that qI and qG lie in different
+            components of the roadmap, and which limit stopped its growth).
 
         Raises:
             TypeError, ValueError: qI or qG malformed, outside the box or in collision.
@@ -200,6 +230,50 @@ class CircularMobileRobotPathPlanning:
         start = self._configuration(qI, "qI")
         goal = self._configuration(qG, "qG")
         rng = np.random.default_rng(self.seed)
+        if self.algorithm == "rrt":
+            G, path, result = self._plan_rrt(start, goal, rng)
+        elif self.algorithm == "rrt_connect":
+            G, path, result = rrt_connect(
+                self.cspace,
+                start,
+                goal,
+                self.edge_creator,
+                self.distance_computator,
+                self.collision_checker,
+                numIt=self.max_iterations,
+                tol=self.tol,
+                rng=rng,
+                time_limit=self.time_limit,
+            )
+        else:
+            if self.roadmap is None:
+                # Built once per planner (world and seed fixed), then reused by every query.
+                self.roadmap = ProbabilisticRoadmap(self.cspace, self.collision_checker, rng=np.random.default_rng(self.seed), edge_creator=self.edge_creator)
+            G, path, result = prm(
+                self.cspace,
+                start,
+                goal,
+                self.edge_creator,
+                self.distance_computator,
+                self.collision_checker,
+                numIt=self.max_iterations,
+                time_limit=self.time_limit,
+                roadmap=self.roadmap,
+            )
+        if self.shortcut and len(path) >= 2:
+            # The plan's own generator (after planning) draws the shortcut pairs.
+            began = time.perf_counter()
+            before = result.path_length
+            path = shortcut_path(path, self.collision_checker, rng=rng)
+            result.path_length = path_length(path)
+            spent = time.perf_counter() - began
+            result.seconds += spent
+            result.details.update(length_before_shortcut=before, length_after_shortcut=result.path_length, shortcut_seconds=spent)
+        self.last_result = result
+        return G, path
+
+    def _plan_rrt(self, start: tuple[float, ...], goal: tuple[float, ...], rng: np.random.Generator) -> tuple[Graph, list[tuple[float, float]], PlannerResult]:
+        """The single-tree RRT: (tree, path, result)."""
         tree, root, goal_vertex, result = rrt(
             self.cspace,
             start,
@@ -214,5 +288,4 @@ class CircularMobileRobotPathPlanning:
             time_limit=self.time_limit,
         )
         path = tree.get_path(root, goal_vertex) if goal_vertex is not None else []
-        self.last_result = result
-        return tree, path
+        return tree, path, result

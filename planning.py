@@ -1252,8 +1252,9 @@ def prm(
 ) -> tuple[GraphCC, list[tuple[float, float]], PlannerResult]:
     """Probabilistic roadmap planning (the homework's PRM) with exact edges and A* queries.
 
-    Without ``roadmap``, a :class:`ProbabilisticRoadmap` is built from ``num_samples``
-    samples; with one, it is reused as it is (multi-query: nothing is rebuilt). Then qI
+    Without ``roadmap`` (or with one never built), a :class:`ProbabilisticRoadmap` is
+    built from ``num_samples`` samples; a built one is reused as it is (multi-query:
+    nothing is rebuilt). Then qI
     and qG join it and, while they lie in different components, it grows by batches of
     samples (``num_samples``, then doubling) within ``numIt`` samples and ``time_limit``
     seconds for this call.
@@ -1283,9 +1284,9 @@ def prm(
     """
     termination = TerminationCondition(numIt, time_limit)
     termination.start()
-    reused = roadmap is not None
     if roadmap is None:
         roadmap = ProbabilisticRoadmap(cspace, collision_checker, rng=rng, k=k, edge_creator=edge_creator)
+    reused = roadmap.builds > 0
     drawn = 0
     if not reused:
         count = num_samples if numIt is None else min(num_samples, numIt)
