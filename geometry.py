@@ -13,6 +13,8 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike
 
+from index_arrays import sorted_unique
+
 __all__ = [
     "euclidean_distance",
     "get_euclidean_distance",
@@ -260,7 +262,7 @@ def grid_cells_on_segments(
     # A piece's box is covered by the cells of its two ends and the two mixed corners.
     cells = np.concatenate((iy0 * nx + ix0, iy1 * nx + ix1, iy1 * nx + ix0, iy0 * nx + ix1))
     segment = np.tile(part_owner[owner], 4)
-    keys = np.unique(cells * m + segment)
+    keys = sorted_unique(cells * m + segment)
     return keys % m, keys // m
 
 

@@ -20,6 +20,7 @@ import numpy as np
 
 from edge import EdgeStraight
 from geometry import grid_cells_on_segments, grid_index
+from index_arrays import expand_ranges, run_sizes, run_starts
 
 __all__ = ["Graph", "Tree", "GraphCC", "SwathNearest", "frontiers"]
 
@@ -530,7 +531,7 @@ class Tree(Graph):
         splits = attach < 0
         inc = 1 + splits
         n0, m0 = self._n, self._m
-        added = int(inc.sum())
+        added = count + int(np.count_nonzero(splits))
         self._reserve(n0 + added, m0 + added)
         offset = n0 + np.cumsum(inc) - inc
         split_id = offset  # meaningful where splits
@@ -540,13 +541,13 @@ class Tree(Graph):
         xy[child_id] = child_xy
         parent = self._parent
         parent[child_id] = np.where(splits, split_id, attach)
-        if splits.any():
+        if added > count:
             slot = split_slot[splits]
             w = split_id[splits]
             order = np.lexsort((split_t[splits], slot))
             slot, w = slot[order], w[order]
             first = np.zeros(len(slot), dtype=bool)
-            first[_run_starts(slot)] = True
+            first[run_starts(slot)] = True
             last = np.roll(first, -1)
             # Chain the pieces of each split edge: origin -> w_1 -> ... -> w_k -> destination.
             parent[w] = np.where(first, self._eu[slot], np.roll(w, 1))
@@ -686,22 +687,6 @@ def _grown(array: np.ndarray, fill: float | int | None = None) -> np.ndarray:
     return bigger
 
 
-def _run_starts(keys: np.ndarray) -> np.ndarray:
-    """Indices at which a run of equal values begins in ``keys`` (grouped, e.g. sorted)."""
-    change = np.empty(len(keys), dtype=bool)
-    change[:1] = True
-    np.not_equal(keys[1:], keys[:-1], out=change[1:])
-    return np.flatnonzero(change)
-
-
-def _run_sizes(starts: np.ndarray, total: int) -> np.ndarray:
-    """Lengths of the runs that begin at ``starts`` in an array of ``total`` items."""
-    sizes = np.empty(len(starts), dtype=np.int64)
-    sizes[:-1] = starts[1:] - starts[:-1]
-    sizes[-1:] = total - starts[-1:]
-    return sizes
-
-
 def _nearest_dense(ea: np.ndarray, eb: np.ndarray, queries: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(slot, t, dist^2) of the nearest of the segments ea[i]-eb[i] to each query (K, 2)."""
     count = len(queries)
@@ -784,14 +769,10 @@ class _CellLists:
             if keys.size == 0:
                 continue
             low = np.searchsorted(keys, cells, side="left")
-            counts = np.searchsorted(keys, cells, side="right") - low
-            total = int(counts.sum())
-            if total == 0:
-                continue
-            which = np.repeat(np.arange(len(cells)), counts)
-            within = np.arange(total) - np.repeat(np.cumsum(counts) - counts, counts)
-            which_parts.append(which)
-            slot_parts.append(values[low[which] + within])
+            which, position = expand_ranges(low, np.searchsorted(keys, cells, side="right") - low)
+            if which.size:
+                which_parts.append(which)
+                slot_parts.append(values[position])
         if not which_parts:
             empty = np.empty(0, dtype=np.int64)
             return empty, empty
@@ -852,7 +833,7 @@ class _SwathIndex:
         if m > self.registered:
             before = self.fine.counts.copy()
             self.fine.insert(np.arange(self.registered, m), ea[self.registered :], eb[self.registered :])
-            changed = np.flatnonzero(self.fine.counts != before)
+            changed = (self.fine.counts != before).nonzero()[0]
             np.add.at(self.coarse_counts, self.coarse_of_fine[changed], self.fine.counts[changed] - before[changed])
             self.registered = m
 
@@ -885,7 +866,7 @@ class _SwathIndex:
                 np.where(cj + 2 < grid.ny, y0 + (cj + 2) * h - queries[:, 1], np.inf),
             ]
         )
-        unsure = np.flatnonzero(~(best_d <= gap * gap))
+        unsure = (~(best_d <= gap * gap)).nonzero()[0]
         if unsure.size:
             self._branch_and_bound(ea, eb, queries, unsure, best_slot, best_t, best_d)
         return best_slot, best_t, best_d
@@ -927,7 +908,7 @@ class _SwathIndex:
         rows, cells, fine_lower = self._fine_cells(q, np.argmin(lower, axis=1))
         if rows.size:
             order = np.lexsort((fine_lower, rows))
-            first = order[_run_starts(rows[order])]
+            first = order[run_starts(rows[order])]
             owner, slots = self.fine.gather(cells[first])
             _improve(ea, eb, queries, which[rows[first][owner]], slots, best_slot, best_t, best_d)
         # Then every fine cell, in every coarse cell, that could hold something nearer.
@@ -950,11 +931,11 @@ def _improve(ea, eb, queries, owner, slots, best_slot, best_t, best_d) -> None:
 
 def _keep_minimum(owner: np.ndarray, slots: np.ndarray, t: np.ndarray, d: np.ndarray, best_slot: np.ndarray, best_t: np.ndarray, best_d: np.ndarray) -> None:
     """For candidates grouped by ascending ``owner``, improve each owner's best_* with its nearest."""
-    starts = _run_starts(owner)
+    starts = run_starts(owner)
     group_min = np.minimum.reduceat(d, starts)
-    rank = np.repeat(np.arange(len(starts)), _run_sizes(starts, len(owner)))
-    hit = np.flatnonzero(d == group_min[rank])
-    first = hit[_run_starts(rank[hit])]
+    rank = np.repeat(np.arange(len(starts)), run_sizes(starts, len(owner)))
+    hit = (d == group_min[rank]).nonzero()[0]
+    first = hit[run_starts(rank[hit])]
     groups = owner[starts]
     better = d[first] < best_d[groups]
     groups, first = groups[better], first[better]

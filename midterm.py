@@ -52,7 +52,7 @@ __all__ = [
 ]
 
 #: iteration limit of :meth:`CircularMobileRobotPathPlanning.plan` by default
-DEFAULT_MAX_ITERATIONS = 200_000
+DEFAULT_MAX_ITERATIONS = 2_000_000
 #: time limit in seconds of :meth:`CircularMobileRobotPathPlanning.plan` by default
 DEFAULT_TIME_LIMIT = 10.0
 #: the planners behind ``algorithm=``: single-tree RRT, balanced bidirectional RRT, PRM

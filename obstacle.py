@@ -16,6 +16,8 @@ from typing import Any, Iterable, Sequence
 import numpy as np
 from numpy.typing import ArrayLike
 
+from index_arrays import expand_ranges
+
 from geometry import (
     entering_parameter,
     first_contact,
@@ -297,56 +299,79 @@ class DiskObstacleSet:
             whole segment clears them unpadded (so a goal within ``padding`` of an
             obstacle stays reachable). 1.0 means the whole closed segment may be driven.
 
-        One vectorised pass: all (segment, disk) pairs for a small set, or the pairs the
-        grid finds near each segment for a large one.
+        A small set tests every (segment, disk) pair in one pass. A large one marches
+        each segment through the grid in chunks of growing length (2, 8, 32, ... cells),
+        testing the disks near each chunk and dropping a segment as soon as a blocking
+        entry is found within what it has covered: no disk met later can be entered
+        earlier, so the first entry is already known.
         """
         starts = np.asarray(starts, dtype=float)
         ends = np.asarray(ends, dtype=float)
         count = len(starts)
-        result = np.ones(count)
         if len(self) == 0 or count == 0:
-            return result
+            return np.ones(count)
         delta = ends - starts
+        first = np.full(count, np.inf)  # earliest entry seen, excused or not
+        blocking = np.full(count, np.inf)  # earliest entry that is not excused
         if self._grid is None:
-            # Dense: segments along axis 0, disks along axis 1.
-            fx = starts[:, 0, None] - self.centres[None, :, 0]
-            fy = starts[:, 1, None] - self.centres[None, :, 1]
-            dx = delta[:, 0, None]
-            dy = delta[:, 1, None]
-            padded_sq = self.padded_sq[None, :]
+            # Every (segment, disk) pair at once: segments along axis 0, disks along axis 1.
+            t = entering_parameter(
+                starts[:, 0, None] - self.centres[None, :, 0],
+                starts[:, 1, None] - self.centres[None, :, 1],
+                delta[:, 0, None],
+                delta[:, 1, None],
+                self.padded_sq[None, :],
+            )
+            rows, disks = np.nonzero(t <= 1.0)
+            self._record_hits(starts, delta, rows, disks, t[rows, disks], first, blocking)
         else:
-            seg, disk = self._grid.pairs(starts, ends)
-            if seg.size == 0:
-                return result
-            fx = starts[seg, 0] - self.centres[disk, 0]
-            fy = starts[seg, 1] - self.centres[disk, 1]
-            dx = delta[seg, 0]
-            dy = delta[seg, 1]
-            padded_sq = self.padded_sq[disk]
-        t = entering_parameter(fx, fy, dx, dy, padded_sq)
-        hit = t <= 1.0
-        if not hit.any():
-            return result
-        # Ending inside the padded disks it enters is allowed if it clears them unpadded;
-        # otherwise the motion stops at its first padded entry, such disks included.
-        hit_idx = np.nonzero(hit)
-        hit_seg = hit_idx[0] if self._grid is None else seg[hit_idx]
-        hit_disk = hit_idx[1] if self._grid is None else disk[hit_idx]
-        hfx = starts[hit_seg, 0] - self.centres[hit_disk, 0]
-        hfy = starts[hit_seg, 1] - self.centres[hit_disk, 1]
-        hdx = delta[hit_seg, 0]
-        hdy = delta[hit_seg, 1]
-        ex = hfx + hdx
-        ey = hfy + hdy
-        excused = (ex * ex + ey * ey < self.padded_sq[hit_disk]) & (
-            segment_offset_distance_sq(hfx, hfy, hdx, hdy) > self.radii_sq[hit_disk]
+            cells = np.hypot(delta[:, 0], delta[:, 1]) / self._grid.cell
+            covered = np.zeros(count)
+            pending = np.arange(count)
+            chunk = 2.0
+            while pending.size:
+                reach = np.minimum(1.0, covered[pending] + chunk / np.maximum(cells[pending], 1e-300))
+                a = starts[pending] + covered[pending, None] * delta[pending]
+                b = starts[pending] + reach[:, None] * delta[pending]
+                local, disks = self._grid.pairs(a, b)
+                self._record_entries(starts, delta, pending[local], disks, first, blocking)
+                covered[pending] = reach
+                pending = pending[(blocking[pending] > reach) & (reach < 1.0)]
+                chunk *= 4.0
+        return np.where(blocking <= 1.0, first, 1.0)
+
+    def _record_entries(self, starts, delta, seg, disk, first, blocking) -> None:
+        """Lower ``first``/``blocking`` of segments ``seg`` with their entries into ``disk``."""
+        if seg.size == 0:
+            return
+        t = entering_parameter(
+            starts[seg, 0] - self.centres[disk, 0],
+            starts[seg, 1] - self.centres[disk, 1],
+            delta[seg, 0],
+            delta[seg, 1],
+            self.padded_sq[disk],
         )
-        first = np.full(count, np.inf)
-        np.minimum.at(first, hit_seg, t[hit_idx])
-        blocked = np.zeros(count, dtype=bool)
-        blocked[hit_seg[~excused]] = True
-        result[blocked] = first[blocked]
-        return result
+        hit = (t <= 1.0).nonzero()[0]
+        self._record_hits(starts, delta, seg[hit], disk[hit], t[hit], first, blocking)
+
+    def _record_hits(self, starts, delta, seg, disk, t, first, blocking) -> None:
+        """Record entries at parameters ``t`` (<= 1) of segments ``seg`` into ``disk``.
+
+        A motion may end inside a padded disk it enters if it clears the disk unpadded:
+        such an entry is excused (it lowers ``first`` only). If any entry is not excused,
+        the motion stops at its first entry of all.
+        """
+        if seg.size == 0:
+            return
+        fx = starts[seg, 0] - self.centres[disk, 0]
+        fy = starts[seg, 1] - self.centres[disk, 1]
+        dx = delta[seg, 0]
+        dy = delta[seg, 1]
+        ex = fx + dx
+        ey = fy + dy
+        excused = (ex * ex + ey * ey < self.padded_sq[disk]) & (segment_offset_distance_sq(fx, fy, dx, dy) > self.radii_sq[disk])
+        np.minimum.at(first, seg, t)
+        np.minimum.at(blocking, seg[~excused], t[~excused])
 
 
 class _ObstacleGrid:
@@ -381,9 +406,8 @@ class _ObstacleGrid:
         spans_x = ix1 - ix0 + 1
         spans_y = iy1 - iy0 + 1
         counts = spans_x * spans_y
-        owner = np.repeat(np.arange(n), counts)
         # Position of each registration inside its obstacle's block of cells.
-        offset = np.arange(counts.sum()) - np.repeat(np.cumsum(counts) - counts, counts)
+        owner, offset = expand_ranges(np.zeros(n, dtype=np.int64), counts)
         cell_x = ix0[owner] + offset % spans_x[owner]
         cell_y = iy0[owner] + offset // spans_x[owner]
         cell_id = cell_y * self.nx + cell_x
@@ -400,11 +424,6 @@ class _ObstacleGrid:
         padded distance of the segment.
         """
         seg, cells = grid_cells_on_segments(starts, ends, (self.x0, self.y0), self.cell, (self.nx, self.ny))
-        counts = self.counts[cells]
-        total = int(counts.sum())
-        if total == 0:
-            empty = np.empty(0, dtype=np.int64)
-            return empty, empty
         # CSR gather without a Python loop: item positions start[c] .. start[c] + count[c].
-        first = np.repeat(self.starts[cells] - (np.cumsum(counts) - counts), counts)
-        return np.repeat(seg, counts), self.items[first + np.arange(total)]
+        which, position = expand_ranges(self.starts[cells], self.counts[cells])
+        return seg[which], self.items[position]

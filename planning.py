@@ -393,8 +393,8 @@ def rrt(
         alpha = np.where(to_goal[:, None], goal_xy, points)
         done, goal = extend_batch(tree, alpha, to_goal, collision_checker, tol)
         iterations += done
+        sampler.unread(batch - done)  # samples the batch did not use come again next time
         if goal is not None:
-            sampler.unread(batch - done)  # left for nobody, but keeps the stream's position honest
             reason = "solved"
             break
         # Small batches while the tree is small (most samples add), larger as it fills.

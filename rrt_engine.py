@@ -51,8 +51,10 @@ def extend_batch(tree: Tree, alpha: np.ndarray, to_goal: np.ndarray, collision_c
         tol: the planner's tolerance (see :func:`planning.rrt`).
 
     Returns:
-        ``(done, goal)``: how many samples were used (all of them, or up to and including
-        the one that reached the goal) and the goal's vertex id, or None.
+        ``(done, goal)``: how many samples were used and the goal's vertex id, or None.
+        The samples used are a prefix: all of them, or up to a goal sample (the batch is
+        cut after the first goal sample that reaches the goal against T0, since the
+        samples after it are not needed if it still does once resolved).
     """
     count = len(alpha)
     # ---- 1. against T0
@@ -76,6 +78,13 @@ def extend_batch(tree: Tree, alpha: np.ndarray, to_goal: np.ndarray, collision_c
         base_start = origin + np.where(at_origin, 0.0, np.where(at_end, 1.0, t))[:, None] * direction
     stop = collision_checker.stopping_parameters(base_start, alpha)
     end, adds, reached = _outcomes(base_start, alpha, stop, np.sqrt(base_sq), to_goal, tol)
+    hits = (adds & to_goal & reached).nonzero()[0]
+    if hits.size and hits[0] + 1 < count:
+        count = int(hits[0]) + 1
+        alpha, to_goal, base_start, attach, slot, t, edge_len, base_sq = (
+            v[:count] for v in (alpha, to_goal, base_start, attach, slot, t, edge_len, base_sq)
+        )
+        end, adds, reached = end[:count], adds[:count], reached[:count]
 
     # ---- 2. sweeps to the fixed point
     start = base_start.copy()
@@ -85,7 +94,7 @@ def extend_batch(tree: Tree, alpha: np.ndarray, to_goal: np.ndarray, collision_c
     # motion_sq[i, k]: squared distance from alpha(k) to sample i's motion if i < k moves,
     # else inf (one row per motion, so that a changed motion rewrites one row).
     motion_sq = np.full((count, count), np.inf)
-    _set_rows(motion_sq, alpha, start, end, adds, np.flatnonzero(adds))
+    _set_rows(motion_sq, alpha, start, end, adds, adds.nonzero()[0])
     first_open = 0
     while True:
         block = slice(first_open, count)
@@ -98,10 +107,10 @@ def extend_batch(tree: Tree, alpha: np.ndarray, to_goal: np.ndarray, collision_c
         motion_len = _lengths(start, end, new_source)
         new_snap = np.where(use_motion, np.where(new_tau * motion_len <= tol, 1, np.where((1.0 - new_tau) * motion_len <= tol, 2, 0)), 0).astype(np.int8)
         new_start = _start_points(base_start[block], start, end, new_source, new_tau, new_snap)
-        changed = (new_source != source[block]) | np.any(new_start != start[block], axis=1)
-        if not changed.any():
+        changed = (new_source != source[block]) | (new_start[:, 0] != start[block, 0]) | (new_start[:, 1] != start[block, 1])
+        if not np.count_nonzero(changed):
             break
-        idx = first_open + np.flatnonzero(changed)
+        idx = first_open + changed.nonzero()[0]
         source[idx] = new_source[changed]
         tau[idx] = new_tau[changed]
         snapped[idx] = new_snap[changed]
@@ -114,7 +123,7 @@ def extend_batch(tree: Tree, alpha: np.ndarray, to_goal: np.ndarray, collision_c
         if width == 0:
             break
 
-    goal_hits = np.flatnonzero(adds & to_goal & reached)
+    goal_hits = (adds & to_goal & reached).nonzero()[0]
     done = int(goal_hits[0]) + 1 if goal_hits.size else count
     if _coincident_splits(source[:done], slot[:done], t[:done], tau[:done], attach[:done], snapped[:done], adds[:done], edge_len[:done], _lengths(start, end, source)[:done], tol):
         return extend_one_by_one(tree, alpha[:done], to_goal[:done], collision_checker, tol)
@@ -176,7 +185,7 @@ def _coincident_splits(source, slot, t, tau, attach, snapped, adds, edge_len, mo
         return False
     order = np.lexsort((where, key))
     key, where = key[order], where[order]
-    return bool(np.any((key[1:] == key[:-1]) & (where[1:] - where[:-1] <= tol)))
+    return bool(np.count_nonzero((key[1:] == key[:-1]) & (where[1:] - where[:-1] <= tol)))
 
 
 def _insert(tree: Tree, done, source, snapped, tau, attach, slot, t, start, end, adds) -> np.ndarray:
@@ -196,7 +205,7 @@ def _insert(tree: Tree, done, source, snapped, tau, attach, slot, t, start, end,
     origin = np.full(done, -1, dtype=np.int64)
     movers = adds[:done]
     for g in range(int(generation.max()) + 1 if done else 0):
-        these = np.flatnonzero(movers & (generation == g))
+        these = (movers & (generation == g)).nonzero()[0]
         if these.size == 0:
             continue
         src = source[these]

@@ -173,7 +173,8 @@ def test_time_limit_stops_an_unsolvable_world():
 
 def test_default_limits_are_set():
     planner = CircularMobileRobotPathPlanning(0.5, 6, 5, COURSE_OBSTACLES)
-    assert planner.max_iterations == 200_000 and planner.time_limit == 10.0 and planner.pr == 0.1
+    # The documented defaults (README): 2 000 000 iterations, 10 s, pr = 0.1.
+    assert planner.max_iterations == 2_000_000 and planner.time_limit == 10.0 and planner.pr == 0.1
 
 
 # ------------------------------------------------------------------ special cases
