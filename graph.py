@@ -346,6 +346,18 @@ class Graph:
         point = a + t * (b - a)
         return SwathNearest(point, dist, -1, (int(self._eu[slot]), int(self._ev[slot])), t)
 
+    def nearest_edge(self, qx: float, qy: float) -> tuple[int, float, float]:
+        """The single-query form of :meth:`nearest_edges`: (slot, t, dist_sq) as Python numbers."""
+        m = self._m
+        if m >= self.SWATH_GRID_THRESHOLD and self.bounds is not None:
+            slot, t, dist_sq = self.nearest_edges(np.array([[qx, qy]]))
+            return int(slot[0]), float(t[0]), float(dist_sq[0])
+        ea = self._ea[:m]
+        eb = self._eb[:m]
+        t, d = _projection(ea[:, 0] - qx, ea[:, 1] - qy, eb[:, 0] - ea[:, 0], eb[:, 1] - ea[:, 1])
+        i = int(d.argmin())
+        return i, float(t[i]), float(d[i])
+
     def nearest_edges(self, queries: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """The nearest edge to each query point, exactly.
 

@@ -206,6 +206,8 @@ class DiskObstacleSet:
         self.radii_sq = self.radii**2
         self.padded_radii = self.radii + self.padding
         self.padded_sq = self.padded_radii**2
+        self._cx = np.ascontiguousarray(self.centres[:, 0])
+        self._cy = np.ascontiguousarray(self.centres[:, 1])
         self._grid = _ObstacleGrid(self) if len(self.radii) > self.GRID_THRESHOLD else None
 
     @classmethod
@@ -279,11 +281,30 @@ class DiskObstacleSet:
     def stopping_parameter(self, a: np.ndarray, b: np.ndarray) -> float:
         """How far along a-b the planner may go: 1.0 if all of it, else t in [0, 1).
 
-        The single-segment form of :meth:`stopping_parameters`.
+        The single-segment form of :meth:`stopping_parameters` (same rule, same kernels),
+        written for the few dozen disks of a small set without the batch bookkeeping.
         """
-        start = np.asarray(a, dtype=float)[None, :2]
-        end = np.asarray(b, dtype=float)[None, :2]
-        return float(self.stopping_parameters(start, end)[0])
+        if self._grid is not None:
+            start = np.asarray(a, dtype=float)[None, :2]
+            end = np.asarray(b, dtype=float)[None, :2]
+            return float(self.stopping_parameters(start, end)[0])
+        if len(self) == 0:
+            return 1.0
+        ax, ay = float(a[0]), float(a[1])
+        dx, dy = float(b[0]) - ax, float(b[1]) - ay
+        fx = ax - self._cx
+        fy = ay - self._cy
+        t = entering_parameter(fx, fy, dx, dy, self.padded_sq)
+        hit = (t <= 1.0).nonzero()[0]
+        if hit.size == 0:
+            return 1.0
+        fx, fy, t = fx[hit], fy[hit], t[hit]
+        ex = fx + dx
+        ey = fy + dy
+        excused = (ex * ex + ey * ey < self.padded_sq[hit]) & (segment_offset_distance_sq(fx, fy, dx, dy) > self.radii_sq[hit])
+        if np.count_nonzero(excused) == hit.size:
+            return 1.0
+        return float(t[t.argmin()])
 
     def stopping_parameters(self, starts: np.ndarray, ends: np.ndarray) -> np.ndarray:
         """How far each motion starts[i] -> ends[i] may go: 1.0 (all of it) or t in [0, 1).

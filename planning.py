@@ -27,7 +27,7 @@ from edge import EdgeStraight
 from geometry import get_euclidean_distance, segment_offset_distance_sq
 from graph import Tree
 from obstacle import DiskObstacleSet
-from rrt_engine import extend_batch
+from rrt_engine import extend_batch, extend_one_by_one
 
 __all__ = [
     "EdgeCreator",
@@ -391,7 +391,10 @@ def rrt(
         coins, points = sampler.draw(batch)
         to_goal = coins < pG
         alpha = np.where(to_goal[:, None], goal_xy, points)
-        done, goal = extend_batch(tree, alpha, to_goal, collision_checker, tol)
+        # One sample at a time while the tree is small: nearly every motion then moves the
+        # nearest points of the samples after it, which a batch would have to redo.
+        extend = extend_one_by_one if tree.num_edges() < _SEQUENTIAL_BELOW else extend_batch
+        done, goal = extend(tree, alpha, to_goal, collision_checker, tol)
         iterations += done
         sampler.unread(batch - done)  # samples the batch did not use come again next time
         if goal is not None:
@@ -410,6 +413,8 @@ def rrt(
 #: bounds on how many RRT iterations are computed together (see rrt_engine)
 _BATCH_MIN = 8
 _BATCH_MAX = 256
+#: below this many edges, rrt runs its iterations one at a time
+_SEQUENTIAL_BELOW = 32
 
 # ------------------------------------------------------------------ more planners
 # Bidirectional RRT, PRM and exact shortcutting on the same strategy objects as rrt().
@@ -417,16 +422,23 @@ _BATCH_MAX = 256
 # collision checker's exact stopping parameter or segment test.
 
 # Imported here, with the planners that need them, to keep this section self-contained.
-from graph import GraphCC, SwathNearest, TreePair, frontiers  # noqa: E402
+from geometry import entering_parameter  # noqa: E402
+from graph import GraphCC, TreePair  # noqa: E402
 
 __all__ += ["rrt_connect", "ProbabilisticRoadmap", "prm", "shortcut_path"]
 
 
-#: rrt_connect draws its samples in rounds of adaptive size within these bounds
-_ROUND_MIN = 8
+#: rrt_connect draws its samples in rounds, of adaptive size within these bounds ...
+_ROUND_MIN = 16
 _ROUND_MAX = 1024
-#: ... sized so that about this many samples of a round pass the dynamic-domain test
-_ROUND_ACCEPTED = 6
+#: ... so that about this many samples of a round extend the tree (the others are skipped)
+_ROUND_EXTENDED = 8
+#: a slide wraps at most this angle (radians) round the disk it goes round
+_SLIDE_WRAP = 2.0
+#: the default dynamic-domain radius, in median C-space obstacle radii
+_DOMAIN_FACTOR = 5.0
+#: up to this many disks, motions' stops are guessed so that slides are decided with them
+_GUESS_MAX_DISKS = 64
 
 
 def rrt_connect(
@@ -446,29 +458,34 @@ def rrt_connect(
 ) -> tuple[TreePair, list[tuple[float, float]], PlannerResult]:
     """Balanced bidirectional RRT (LaValle, Planning Algorithms, section 5.5.3) with exact motions.
 
-    Two trees grow, T_a from qI and T_b from qG. For each uniform sample alpha of
-    ``cspace``, the tree with fewer vertices grows toward alpha as in :func:`rrt` (the
-    nearest point q_n of its swath, splitting the edge there, and the motion to the
-    stopping configuration q_s); the other tree then extends from the nearest point of
-    its own swath toward q_s, to its stopping configuration. When it reaches q_s the
-    trees meet and the path is qI ... q_s ... qG. The first sample is qG itself, so a free
+    Two trees grow, one from qI and one from qG. The tree with fewer vertices, T_a, grows
+    toward uniform samples alpha of ``cspace`` as in :func:`rrt`: from the nearest point
+    q_n of its swath (splitting the edge there) to the exact stopping configuration q_s
+    of the motion toward alpha. The other tree, T_b, then extends toward each new q_s in
+    the same way, to its own stopping configuration; when it reaches a q_s the trees
+    meet, and the path is qI ... q_s ... qG. The first sample is qG itself, so a free
     straight line is found at once.
 
-    Two additions keep the trees growing among many obstacles, where a tree's frontier
-    vertices sit on obstacle boundaries and most samples pull them straight into the
-    obstacle they touch:
+    Samples come in rounds (16 at first, then sized so that about 16 per round extend
+    T_a): a round's nearest points are those of the trees as they were when it began
+    (one vectorised query), its motions are decided by one batched call of the checker,
+    and T_b reaches for all of the round's new vertices, in order, in the next step.
+    With rounds of one sample this is the book's algorithm; rounds make it a handful of
+    numpy calls per round instead of per sample, and the tree that grows is chosen anew
+    each round.
 
-    - dynamic domain (Yershova, Jaillet, Simeon, LaValle, ICRA 2005): a sample whose
-      nearest point is a *boundary vertex* (where a motion was blocked) and lies farther
-      than ``domain_radius`` from it is skipped at the cost of a nearest-point query;
-    - sliding (``slide``): a motion blocked by an obstacle disk continues from where it
-      stopped along the disk's tangent, toward the projection of its target on the
-      tangent, again to the exact stopping configuration (clipped to the box).
+    Two additions keep the trees growing among many disks, where the frontier of a tree
+    sits on obstacle boundaries and most samples pull it straight into the disk it
+    touches:
 
-    Samples are drawn in rounds; a round's dynamic-domain test looks at the trees as
-    they were when it began (one vectorised query), and the tree that grows is chosen
-    anew each round (the smaller one). Everything else is done sample by sample, in
-    order, on the current trees, with exact motions only.
+    - sliding (``slide``): a motion blocked by a disk continues from where it stopped
+      along the disk's tangent, on the side of its target, to where the line on to the
+      target clears that disk (at most ``_SLIDE_WRAP`` radians round it per slide); the
+      slide is again an exact motion to its stopping configuration, clipped to the box;
+    - dynamic domain (Yershova, Jaillet, Simeon and LaValle, ICRA 2005): a sample whose
+      nearest point is a *boundary vertex* (where a motion stopped at an obstacle), or
+      lies on an edge between two of them, and is farther than ``domain_radius`` from
+      it is skipped; skipping costs only its share of the round's nearest-point query.
 
     Args:
         cspace: ``((xmin, xmax), (ymin, ymax))`` to sample from.
@@ -476,27 +493,30 @@ def rrt_connect(
             both must be free.
         edge_creator: makes the trees' ``Edge`` objects on request.
         distance_computator: measures the result's path length.
-        collision_checker: a :class:`CollisionChecker`; ``stopping_parameter`` decides
-            every motion. Sliding needs the disk obstacles of a :class:`DiskCollisionChecker`
-            and is skipped for other checkers.
-        numIt: iteration limit (samples drawn, skipped ones included; None: none).
+        collision_checker: a :class:`CollisionChecker`; its ``stopping_parameters`` (or
+            ``stopping_parameter`` one motion at a time) decides every motion. Sliding
+            needs the disks of a :class:`DiskCollisionChecker`; other checkers get none.
+        numIt: iteration limit: samples drawn, skipped ones included (None: none).
         tol: a length; nearest points closer than this to a vertex use the vertex, and
             motions shorter than this add nothing.
         rng: random generator (a fresh unseeded one by default).
         time_limit: seconds (None: none).
         domain_radius: the dynamic-domain radius (a length); None: twice the median
             C-space obstacle radius (r + r_o), at least 1 % of the box's diagonal;
-            ``math.inf``: no dynamic domain (plain balanced RRT-Connect).
-        slide: whether blocked motions slide along the obstacle they hit.
+            ``math.inf``: no dynamic domain.
+        slide: whether blocked motions slide round the disk they hit.
 
     Returns:
         ``(trees, path, result)``: a :class:`graph.TreePair` (``draw(ax)`` draws both
-        trees; ``connection`` is where they met), the path as a list of ``(x, y)`` tuples
-        of floats from exactly qI's position to exactly qG's, ``[]`` when no path was
-        found within the limits (``result.reason`` says which limit), and a
-        :class:`PlannerResult` with ``algorithm="rrt_connect"`` whose ``details`` hold
-        the two trees' sizes, the samples that passed the dynamic-domain test and the
+        trees; ``connection`` says where they met), the path as a list of ``(x, y)``
+        tuples of floats from exactly qI's position to exactly qG's, ``[]`` when no path
+        was found within the limits (``result.reason`` names the limit), and a
+        :class:`PlannerResult` with ``algorithm="rrt_connect"``; its ``details`` hold
+        the two trees' sizes, the rounds, the samples that extended a tree and the
         domain radius used.
+
+    Raises:
+        ValueError: ``domain_radius`` is not a positive length.
     """
     termination = TerminationCondition(numIt, time_limit)
     termination.start()
@@ -507,56 +527,47 @@ def rrt_connect(
     trees.start_root = trees.start_tree.add_vertex(start)
     trees.goal_root = trees.goal_tree.add_vertex(goal)
     obstacles = getattr(collision_checker, "obstacles", None)
-    if not isinstance(obstacles, DiskObstacleSet):
+    if not isinstance(obstacles, DiskObstacleSet) or len(obstacles) == 0:
         obstacles = None
     if domain_radius is None:
         domain_radius = _default_domain_radius(cspace, obstacles)
     domain_radius = float(domain_radius)
     if not domain_radius > 0:
         raise ValueError(f"domain_radius must be a positive length (or math.inf), got {domain_radius!r}")
-    growers = (
-        _Grower(trees.start_tree, collision_checker, cspace, tol, domain_radius, obstacles if slide else None),
-        _Grower(trees.goal_tree, collision_checker, cspace, tol, domain_radius, obstacles if slide else None),
-    )
+    growers = tuple(_Grower(tree, collision_checker, cspace, tol, domain_radius, obstacles if slide else None) for tree in (trees.start_tree, trees.goal_tree))
     (xmin, xmax), (ymin, ymax) = cspace
     low = np.array([xmin, ymin], dtype=float)
     span = np.array([xmax - xmin, ymax - ymin], dtype=float)
-    iterations = 0
-    accepted = 0
+    iterations = rounds = extended = 0
     reason = None
     meeting: tuple[int, int] | None = None  # (vertex of the start tree, vertex of the goal tree)
     if start[0] == goal[0] and start[1] == goal[1]:
         meeting = (trees.start_root, trees.goal_root)
     round_size = _ROUND_MIN
-    first = True
     while meeting is None:
         reason = termination.reason(iterations)
         if reason is not None:
             break
-        if first:
+        if rounds == 0:
             samples = goal[None, :]  # the straight line first
-            first = False
         else:
             count = round_size if numIt is None else max(1, min(round_size, numIt - iterations))
             samples = low + rng.random((count, 2)) * span
+        rounds += 1
         # Balanced: the smaller tree grows toward the samples (ties: the start tree).
         a_side = 0 if trees.start_tree.num_vertices() <= trees.goal_tree.num_vertices() else 1
-        grower_a, grower_b = growers[a_side], growers[1 - a_side]
-        passed = np.flatnonzero(grower_a.in_domain(samples))
-        accepted += len(passed)
-        used = len(samples)
-        grown = grower_a.grow_many(samples[passed], connect=False)
+        grown = growers[a_side].extend_round(samples, connect=False)
+        extended += len(grown)
         if grown:
-            # T_b reaches for T_a's new vertices in the order they were added.
-            joined = grower_b.grow_many(np.array([q for _, _, q, _ in grown]), connect=True)
-            if joined and joined[-1][3]:
-                index, vertex_b, _, _ = joined[-1]
-                vertex_a = grown[index][1]
+            # T_b reaches for T_a's new vertices, in the order they were added.
+            joined = growers[1 - a_side].extend_round(np.array([q for _, _, q, _ in grown], dtype=float), connect=True)
+            hit = next((j for j in joined if j[3]), None)
+            if hit is not None:
+                vertex_a, vertex_b = grown[hit[0]][1], hit[1]
                 meeting = (vertex_a, vertex_b) if a_side == 0 else (vertex_b, vertex_a)
-        iterations += used
-        # About _ROUND_ACCEPTED samples per round pass the test: cheap rounds when most are skipped.
-        rate = max(len(passed), 1) / len(samples)
-        round_size = int(min(max(_ROUND_ACCEPTED / rate, _ROUND_MIN), _ROUND_MAX))
+        iterations += len(samples)
+        # Rounds where most samples are skipped grow, so that each extends ~_ROUND_EXTENDED.
+        round_size = int(min(max(_ROUND_EXTENDED * len(samples) / max(len(grown), 1), _ROUND_MIN), _ROUND_MAX))
     trees.connection = meeting
     path = trees.get_path() if meeting is not None else []
     if path:
@@ -573,7 +584,8 @@ def rrt_connect(
         details={
             "start_tree_size": trees.start_tree.num_vertices(),
             "goal_tree_size": trees.goal_tree.num_vertices(),
-            "samples_in_domain": accepted,
+            "rounds": rounds,
+            "samples_extended": extended,
             "domain_radius": domain_radius,
         },
     )
@@ -583,47 +595,17 @@ def rrt_connect(
 
 
 def _default_domain_radius(cspace: Sequence[Sequence[float]], obstacles: DiskObstacleSet | None) -> float:
-    """Twice the median C-space obstacle radius, at least 1 % of the box's diagonal."""
+    """``_DOMAIN_FACTOR`` median C-space obstacle radii, at least 1 % of the box's diagonal
+    (5 % without obstacles)."""
     (xmin, xmax), (ymin, ymax) = cspace
     floor = 0.01 * math.hypot(xmax - xmin, ymax - ymin)
     if obstacles is None or len(obstacles) == 0:
-        return max(floor, 5.0 * floor)
-    return max(2.0 * float(np.median(obstacles.radii)), floor)
-
-
-def _nearest_swath_points(tree: Tree, queries: np.ndarray, tol: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """For (K, 2) queries: the nearest point of the tree's swath, its squared distance, and
-    whether it is a vertex (an edge's end within ``tol``, as :meth:`Graph.nearest_in_swath`
-    decides). One vectorised query; the tree needs at least one vertex."""
-    if tree.num_edges() == 0:
-        root = tree.vertices[0]
-        offset = queries - root
-        return np.repeat(root[None, :], len(queries), axis=0), np.einsum("ij,ij->i", offset, offset), np.ones(len(queries), dtype=bool)
-    origins = tree.edge_origins
-    ends = tree.edge_destinations
-    if hasattr(tree, "nearest_edges"):
-        slot, t, dist_sq = tree.nearest_edges(queries)
-    else:  # a dense scan, for graphs without the batched query
-        step = ends - origins
-        fx = origins[None, :, 0] - queries[:, 0, None]
-        fy = origins[None, :, 1] - queries[:, 1, None]
-        len_sq = np.maximum(step[:, 0] ** 2 + step[:, 1] ** 2, 1e-300)[None, :]
-        t_all = np.clip(-(fx * step[None, :, 0] + fy * step[None, :, 1]) / len_sq, 0.0, 1.0)
-        d_all = (fx + t_all * step[None, :, 0]) ** 2 + (fy + t_all * step[None, :, 1]) ** 2
-        slot = np.argmin(d_all, axis=1)
-        rows = np.arange(len(queries))
-        t, dist_sq = t_all[rows, slot], d_all[rows, slot]
-    a = origins[slot]
-    b = ends[slot]
-    length = np.hypot(b[:, 0] - a[:, 0], b[:, 1] - a[:, 1])
-    at_a = t * length <= tol
-    at_b = ~at_a & ((1.0 - t) * length <= tol)
-    t_used = np.where(at_a, 0.0, np.where(at_b, 1.0, t))
-    return a + t_used[:, None] * (b - a), dist_sq, at_a | at_b
+        return 5.0 * floor
+    return max(_DOMAIN_FACTOR * float(np.median(obstacles.radii)), floor)
 
 
 def _stopping_parameters(collision_checker: CollisionChecker, starts: np.ndarray, ends: np.ndarray) -> np.ndarray:
-    """``stopping_parameter`` of every motion starts[i] -> ends[i] ((K, 2) each) in one call
+    """``stopping_parameter`` of every motion starts[i] -> ends[i] ((K, 2) each): one call
     where the checker offers ``stopping_parameters``; (K,) array."""
     if len(starts) == 0:
         return np.ones(0)
@@ -634,162 +616,297 @@ def _stopping_parameters(collision_checker: CollisionChecker, starts: np.ndarray
 
 
 class _Grower:
-    """One tree of :func:`rrt_connect`: exact extensions, sliding and the dynamic domain.
+    """One tree of :func:`rrt_connect`: rounds of exact extensions, slides, dynamic domain.
 
     Boundary vertices (where a motion stopped at an obstacle, or from which one was
-    blocked at once) are kept by position, which is how batched nearest-point queries
-    report them.
+    blocked at once) are kept by position, as the batched nearest-point query reports
+    points. Slides need ``obstacles`` (a :class:`DiskObstacleSet`); None: no slides.
     """
 
     def __init__(self, tree: Tree, collision_checker: CollisionChecker, cspace: Sequence[Sequence[float]], tol: float, domain_radius: float, obstacles: DiskObstacleSet | None):
         self.tree = tree
         self.checker = collision_checker
-        self.stopping_parameter = collision_checker.stopping_parameter
-        self.low = np.array([cspace[0][0], cspace[1][0]], dtype=float)
-        self.high = np.array([cspace[0][1], cspace[1][1]], dtype=float)
+        self.xmin, self.xmax = float(cspace[0][0]), float(cspace[0][1])
+        self.ymin, self.ymax = float(cspace[1][0]), float(cspace[1][1])
         self.tol = float(tol)
-        self.domain_radius = domain_radius
-        self.obstacles = obstacles if obstacles is not None and len(obstacles) else None
+        self.domain_radius_sq = float(domain_radius) ** 2
+        self.obstacles = obstacles
+        self.guess = obstacles is not None and len(obstacles) <= _GUESS_MAX_DISKS
+        if obstacles is not None:
+            # Slides end one clearance outside the padded disk they go round (at least rounding's worth).
+            scale = max(abs(self.xmax), abs(self.ymax), float(np.max(np.abs(obstacles.centres))))
+            self.margin = max(obstacles.padding, 1e-12 * scale)
         self.boundary: set[tuple[float, float]] = set()
 
-    def in_domain(self, samples: np.ndarray) -> np.ndarray:
-        """(K,) bool: which samples the dynamic domain lets this tree grow toward."""
-        accept = np.ones(len(samples), dtype=bool)
-        if not self.boundary or math.isinf(self.domain_radius):
-            return accept
-        points, dist_sq, at_vertex = _nearest_swath_points(self.tree, samples, self.tol)
-        far = np.flatnonzero(at_vertex & (dist_sq > self.domain_radius**2))
-        boundary = self.boundary
-        for j, key in zip(far.tolist(), points[far].tolist()):
-            if tuple(key) in boundary:
-                accept[j] = False
-        return accept
+    # ----------------------------------------------------------------- a round
+    def extend_round(self, targets: np.ndarray, connect: bool) -> list[tuple[int, int, tuple[float, float], bool]]:
+        """Extend the tree toward each of ``targets`` ((K, 2)): exact motions, then slides.
 
-    def grow_many(self, targets: np.ndarray, connect: bool) -> list[tuple[int, int, np.ndarray, bool]]:
-        """Extend the tree toward each of ``targets`` (K, 2) in order: one exact motion, then a slide.
+        Each target is extended from its nearest point of the swath of the tree as it was
+        when the round began, splitting the edge there, to the motion's exact stopping
+        configuration; a blocked motion then slides round the disk it stopped at. Without
+        ``connect``, targets outside the dynamic domain or on the swath already are
+        skipped; with it (T_b reaching for T_a's vertices), a target within ``tol`` of the
+        swath over a free segment is reached where it is. An edge is split at most once
+        per round: a later target that would split it again waits for another round.
 
-        Each target is handled on the tree as the earlier ones left it. The motions are
-        first computed in one batch against the tree as it is now; a target whose nearest
-        point is still the same reuses its batched motion, the others are recomputed.
-        With ``connect`` (the tree reaching for the other tree's new vertices) it stops at
-        the first target reached, and a target within ``tol`` of the swath whose
-        connecting segment is free counts as reached at its nearest point.
-
-        Returns ``(index, vertex, q, reached)`` for every target that added something: the
-        vertex now at the end q of what was added and whether q is the target itself.
+        Returns ``(index, vertex, q, reached)`` for every target that added something, in
+        order: its index in ``targets``, the vertex at the end q of what it added, and
+        whether q is the target itself (or, with ``connect``, its point on the swath).
         """
-        outcomes: list[tuple[int, int, np.ndarray, bool]] = []
-        if len(targets) == 0:
-            return outcomes
-        tree, tol = self.tree, self.tol
-        points, dist_sq, _ = _nearest_swath_points(tree, targets, tol)
-        stops = _stopping_parameters(self.checker, points, targets)
-        slides = self._slides(points, targets, stops, np.sqrt(dist_sq))
-        for j in range(len(targets)):
-            target = targets[j]
-            nearest = tree.nearest_in_swath(target, tol)
-            q_n = nearest.point
-            fresh = not (q_n[0] == points[j, 0] and q_n[1] == points[j, 1])
-            if nearest.distance <= tol:
-                if connect and (self.stopping_parameter(q_n, target) if fresh else stops[j]) >= 1.0:
-                    outcomes.append((j, self._attach(nearest), target, True))
-                    break
-                continue  # a sample on the tree adds nothing
-            t = self.stopping_parameter(q_n, target) if fresh else float(stops[j])
+        tol, boundary = self.tol, self.boundary
+        points, attach, slot, t_edge, dist_sq = self._nearest(targets)
+        rows = np.arange(len(targets)) if connect else self._extendable(points, attach, slot, dist_sq)
+        rows_l, attach_l, slot_l, t_l = rows.tolist(), attach[rows].tolist(), slot[rows].tolist(), t_edge[rows].tolist()
+        # One split per edge per round.
+        keep, split_slots = [], set()
+        for i, (vertex, edge) in enumerate(zip(attach_l, slot_l)):
+            if vertex < 0:
+                if edge in split_slots:
+                    continue
+                split_slots.add(edge)
+            keep.append(i)
+        if not keep:
+            return []
+        if len(keep) < len(rows_l):
+            rows = rows[keep]
+            rows_l, attach_l, slot_l, t_l = rows.tolist(), [attach_l[i] for i in keep], [slot_l[i] for i in keep], [t_l[i] for i in keep]
+        start, goal = points[rows], targets[rows]
+        start_l, goal_l = start.tolist(), goal.tolist()
+        distance_l = np.sqrt(dist_sq[rows]).tolist()
+        stops, decided_slides = self._decide(start, goal, start_l, goal_l, distance_l)
+        # Where each motion ends: its target, its stop, or nowhere (blocked at once).
+        firsts: list[tuple[float, float] | None] = []
+        blocked: list[int] = []
+        for i, (t, p, g, d) in enumerate(zip(stops, start_l, goal_l, distance_l)):
             if t >= 1.0:
-                outcomes.append((j, tree.add_child(self._attach(nearest), target), target, True))
-                if connect:
-                    break
+                firsts.append((g[0], g[1]))
                 continue
-            tip: int | None = None
-            if t * nearest.distance >= tol:
-                tip_xy = q_n + t * (target - q_n)
-                tip = tree.add_child(self._attach(nearest), tip_xy)
-                self._mark(tip_xy)
-            else:  # blocked at once
-                tip_xy = q_n
-                if nearest.edge is None:
-                    self._mark(q_n)
-            if self.obstacles is not None:
-                if fresh:
-                    end, length, slide_t = self._slides(tip_xy[None, :], target[None, :], None, None, start_is_stop=True)
-                    end, length, slide_t = end[0], float(length[0]), float(slide_t[0])
-                else:
-                    end, length, slide_t = slides[0][j], float(slides[1][j]), float(slides[2][j])
-                if length > tol and slide_t * length >= tol:
-                    stopped = slide_t < 1.0
-                    end = end if not stopped else tip_xy + slide_t * (end - tip_xy)
-                    tip = tree.add_child(self._attach(nearest) if tip is None else tip, end)
-                    tip_xy = end
-                    if stopped:
-                        self._mark(end)
-            if tip is not None:
-                outcomes.append((j, tip, tip_xy, False))
-        return outcomes
+            blocked.append(i)
+            if t * d >= tol:
+                q = (p[0] + t * (g[0] - p[0]), p[1] + t * (g[1] - p[1]))
+                boundary.add(q)
+                firsts.append(q)
+            else:
+                if attach_l[i] >= 0:
+                    boundary.add((p[0], p[1]))
+                firsts.append(None)
+        slides: dict[int, tuple[tuple[float, float], bool]] = {}
+        if blocked and self.obstacles is not None:
+            undecided = [i for i in blocked if i not in decided_slides]
+            if undecided:
+                at = [firsts[i] or (start_l[i][0], start_l[i][1]) for i in undecided]
+                decided_slides.update(zip(undecided, self._slide_ends(at, [goal_l[i] for i in undecided])))
+            for i in blocked:
+                slid = decided_slides[i]
+                if slid is not None:
+                    slides[i] = slid
+                    if slid[1]:
+                        boundary.add(slid[0])
+        # Insert in order: split (if the nearest point is inside an edge), motion, slide.
+        tree = self.tree
+        out = []
+        for i, first in enumerate(firsts):
+            slid = slides.get(i)
+            if first is None and slid is None:
+                continue
+            vertex = attach_l[i]
+            if vertex < 0:
+                vertex = tree.split_edge(int(tree._eu[slot_l[i]]), int(tree._ev[slot_l[i]]), t_l[i])
+            if connect and distance_l[i] <= tol and stops[i] >= 1.0:
+                out.append((rows_l[i], vertex, (start_l[i][0], start_l[i][1]), True))
+                continue
+            tip = first
+            if first is not None:
+                vertex = tree.add_child(vertex, first)
+            if slid is not None:
+                vertex = tree.add_child(vertex, slid[0])
+                tip = slid[0]
+            out.append((rows_l[i], vertex, tip, slid is None and stops[i] >= 1.0))
+        return out
 
-    def _mark(self, q: np.ndarray) -> None:
-        self.boundary.add((float(q[0]), float(q[1])))
+    def _nearest(self, targets: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """Nearest points of the swath: ``(points, attach, slot, t, dist_sq)``.
 
-    def _attach(self, nearest: SwathNearest) -> int:
-        """The vertex at a nearest point, splitting its edge if it lies inside one."""
-        if nearest.edge is None:
-            return nearest.vertex
-        return self.tree.split_edge(*nearest.edge, nearest.t)
-
-    def _slides(self, starts: np.ndarray, targets: np.ndarray, stops: np.ndarray | None, distances: np.ndarray | None, start_is_stop: bool = False) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """The slides of blocked motions along the obstacle each one stopped at.
-
-        A motion from starts[k] toward targets[k] that stops at parameter stops[k] < 1
-        ends on (within the clearance of) a disk; the slide goes from there along that
-        disk's tangent toward the projection of the target on it. The tangent leaves the
-        disk, so only another disk can block it. It is clipped to the box (convex, so
-        all of it stays inside) and its stopping parameter computed exactly.
-
-        Returns ``(ends, lengths, t)``: the slide's unclipped-by-obstacles end (K, 2), its
-        length (K,) (0 where there is no slide: the motion was not blocked, or does not
-        press into the disk) and its stopping parameter (K,). With ``start_is_stop``,
-        ``starts`` are already the points where the motions stopped.
+        ``attach`` is the vertex id where the nearest point is a vertex (an edge's end
+        within ``tol``), else -1 and the point lies at parameter ``t`` of edge ``slot``.
         """
-        count = len(starts)
-        ends = np.zeros((count, 2))
-        lengths = np.zeros(count)
-        slide_t = np.zeros(count)
-        if self.obstacles is None or count == 0:
-            return ends, lengths, slide_t
-        if start_is_stop:
-            rows = np.arange(count)
-            at = starts
-        else:
-            rows = np.flatnonzero(stops < 1.0)
-            if rows.size == 0:
-                return ends, lengths, slide_t
-            # Where each blocked motion stopped (its start when blocked at once).
-            at_once = stops[rows] * distances[rows] < self.tol
-            t = np.where(at_once, 0.0, stops[rows])
-            at = starts[rows] + t[:, None] * (targets[rows] - starts[rows])
-        centres = self.obstacles.centres
-        offset = at[:, None, :] - centres[None, :, :]
-        distance = np.hypot(offset[..., 0], offset[..., 1])
-        disk = np.argmin(distance - self.obstacles.padded_radii[None, :], axis=1)
-        pick = np.arange(len(rows))
-        normal = offset[pick, disk] / np.maximum(distance[pick, disk], 1e-300)[:, None]
-        push = targets[rows] - at
-        inward = np.einsum("ij,ij->i", push, normal)
-        tangent = push - inward[:, None] * normal
-        # Clip to the box: the largest s <= 1 with at + s * tangent inside.
-        with np.errstate(divide="ignore", invalid="ignore"):
-            room = np.where(tangent > 0.0, (self.high - at) / tangent, np.where(tangent < 0.0, (self.low - at) / tangent, np.inf))
-        scale = np.clip(np.min(room, axis=1), 0.0, 1.0)
-        tangent *= scale[:, None]
-        length = np.hypot(tangent[:, 0], tangent[:, 1])
-        length = np.where((inward < 0.0) & (distance[pick, disk] > 0.0), length, 0.0)
-        end = at + tangent
-        moving = np.flatnonzero(length > self.tol)
-        ends[rows] = end
-        lengths[rows] = length
-        if moving.size:
-            slide_t[rows[moving]] = _stopping_parameters(self.checker, at[moving], end[moving])
-        return ends, lengths, slide_t
+        tree, tol = self.tree, self.tol
+        count = len(targets)
+        if tree.num_edges() == 0:
+            points = np.repeat(tree.vertices[:1], count, axis=0)
+            offset = targets - points
+            return points, np.zeros(count, dtype=np.int64), np.full(count, -1, dtype=np.int64), np.zeros(count), offset[:, 0] ** 2 + offset[:, 1] ** 2
+        slot, t_edge, dist_sq = tree.nearest_edges(targets)
+        origin = tree.edge_origins[slot]
+        step = tree.edge_destinations[slot] - origin
+        length = np.hypot(step[:, 0], step[:, 1])
+        at_origin = t_edge * length <= tol
+        at_end = ~at_origin & ((1.0 - t_edge) * length <= tol)
+        # The vertex ids of an edge's ends, read as rrt_engine does (slots hold parent -> child).
+        attach = np.where(at_origin, tree._eu[slot], np.where(at_end, tree._ev[slot], -1))
+        t_edge = np.where(at_origin, 0.0, np.where(at_end, 1.0, t_edge))
+        return origin + t_edge[:, None] * step, attach, slot, t_edge, dist_sq
+
+    def _extendable(self, points: np.ndarray, attach: np.ndarray, slot: np.ndarray, dist_sq: np.ndarray) -> np.ndarray:
+        """Rows of the targets to extend toward: not on the swath and inside the dynamic domain.
+
+        A boundary vertex's domain is the disk of the domain radius around it; so is that
+        of a point inside an edge between two boundary vertices. Other points' domains
+        are the whole plane.
+        """
+        active = dist_sq > self.tol * self.tol
+        if self.boundary:
+            far = np.flatnonzero(active & (dist_sq > self.domain_radius_sq))
+            if far.size:
+                boundary = self.boundary
+                tree = self.tree
+                has_edges = tree.num_edges() > 0
+                ends_a = tree.edge_origins[slot[far]].tolist() if has_edges else [None] * far.size
+                ends_b = tree.edge_destinations[slot[far]].tolist() if has_edges else [None] * far.size
+                for j, vertex, q, a, b in zip(far.tolist(), attach[far].tolist(), points[far].tolist(), ends_a, ends_b):
+                    if (q[0], q[1]) in boundary if vertex >= 0 else ((a[0], a[1]) in boundary and (b[0], b[1]) in boundary):
+                        active[j] = False
+        return np.flatnonzero(active)
+
+    def _decide(self, start: np.ndarray, goal: np.ndarray, start_l: list, goal_l: list, distance_l: list) -> tuple[list[float], dict[int, tuple[tuple[float, float], bool] | None]]:
+        """The motions' stopping parameters, and the slides of those whose stop was guessed.
+
+        With few disks, the stops are guessed first (the first entry into a padded disk),
+        the slides proposed from the guessed stops, and motions and slides decided by the
+        checker in one batched call; a slide counts only where the checker's stop is the
+        guess exactly. Otherwise the motions alone are decided. Returns ``(stops,
+        slides)`` with ``slides[i]`` as :meth:`_slide_ends` gives it.
+        """
+        if not self.guess:
+            return _stopping_parameters(self.checker, start, goal).tolist(), {}
+        tol = self.tol
+        guess = self._guess_stops(start, goal).tolist()
+        rows, at = [], []
+        for i, (t, p, g, d) in enumerate(zip(guess, start_l, goal_l, distance_l)):
+            if t < 1.0:
+                rows.append(i)
+                at.append((p[0] + t * (g[0] - p[0]), p[1] + t * (g[1] - p[1])) if t * d >= tol else (p[0], p[1]))
+        proposed = self._slide_moves(at, [goal_l[i] for i in rows]) if rows else []
+        moving = [k for k, end in enumerate(proposed) if end is not None]
+        slide_starts = np.array([at[k] for k in moving], dtype=float).reshape(-1, 2)
+        slide_ends = np.array([proposed[k] for k in moving], dtype=float).reshape(-1, 2)
+        decided = _stopping_parameters(self.checker, np.concatenate((start, slide_starts)), np.concatenate((goal, slide_ends))).tolist()
+        count = len(start_l)
+        stops = decided[:count]
+        slide_t = dict(zip(moving, decided[count:]))
+        slides = {}
+        for k, i in enumerate(rows):
+            if stops[i] == guess[i]:
+                slides[i] = self._slide_outcome(at[k], proposed[k], slide_t.get(k, 0.0))
+        return stops, slides
+
+    # ------------------------------------------------------------------ slides
+    def _slide_moves(self, at: list[tuple[float, float]], targets: list) -> list[tuple[float, float] | None]:
+        """The slides of blocked motions round the disk each one stopped at (before any stop).
+
+        ``at`` are where motions toward ``targets`` stopped, each on (within the
+        clearance of) a disk of centre c. The slide leaves along that disk's tangent, on
+        the side toward the target, to where the tangent meets the tangent from the target
+        to the disk grown by one clearance: from there the straight line to the target
+        clears that disk. At most ``_SLIDE_WRAP`` radians are wrapped per slide; a target
+        within the grown disk gets the plain tangent step toward its projection. The
+        tangent leaves the disk, so only another disk can block the slide (the checker
+        decides how far it goes); it is clipped to the box (convex, so all of it stays
+        inside).
+
+        Returns, per motion, the slide's end, or None when there is no slide (the motion
+        does not press into the disk, or the slide would be shorter than ``tol``).
+        """
+        obstacles = self.obstacles
+        points = np.array(at, dtype=float)
+        centres = obstacles.centres
+        # The disk each motion stopped at: the nearest padded boundary (chunks bound memory).
+        disk = np.empty(len(points), dtype=np.int64)
+        rows = max(1, (1 << 18) // len(centres))
+        for begin in range(0, len(points), rows):
+            part = points[begin : begin + rows]
+            gap = np.hypot(part[:, None, 0] - centres[None, :, 0], part[:, None, 1] - centres[None, :, 1]) - obstacles.padded_radii[None, :]
+            disk[begin : begin + rows] = np.argmin(gap, axis=1)
+        centre_l = centres[disk].tolist()
+        padded_l = obstacles.padded_radii[disk].tolist()
+        tol, margin, wrap_max = self.tol, self.margin, _SLIDE_WRAP
+        ends: list[tuple[float, float] | None] = []
+        for (px, py), (tx, ty), (cx, cy), padded in zip(at, targets, centre_l, padded_l):
+            ox, oy = px - cx, py - cy
+            rho = math.hypot(ox, oy)
+            ux, uy = tx - px, ty - py
+            if rho == 0.0 or ux * ox + uy * oy >= 0.0:
+                ends.append(None)  # not pressing into this disk
+                continue
+            nx, ny = ox / rho, oy / rho
+            inward = ux * nx + uy * ny
+            vx, vy = ux - inward * nx, uy - inward * ny  # the target's pull along the tangent
+            turn = 1.0 if nx * vy - ny * vx >= 0.0 else -1.0
+            grown = max(rho, padded) + margin
+            sx, sy = tx - cx, ty - cy
+            far = math.hypot(sx, sy)
+            if far > grown:
+                # Round to where the tangent from the target touches the grown disk.
+                half = math.acos(grown / far)
+                ahead = math.atan2(sy, sx) - math.atan2(ny, nx)
+                wrap = min((turn * (ahead + half)) % (2 * math.pi), (turn * (ahead - half)) % (2 * math.pi), wrap_max)
+                cw, sw = math.cos(wrap), turn * math.sin(wrap)
+                ex, ey = nx * cw - ny * sw, nx * sw + ny * cw
+                k = grown / (1.0 + cw)
+                mx, my = cx + k * (nx + ex) - px, cy + k * (ny + ey) - py
+            else:
+                mx, my = vx, vy
+            # Clip to the box: the largest s <= 1 with p + s m inside.
+            scale = 1.0
+            for value, m, low, high in ((px, mx, self.xmin, self.xmax), (py, my, self.ymin, self.ymax)):
+                if m > 0.0:
+                    scale = min(scale, (high - value) / m)
+                elif m < 0.0:
+                    scale = min(scale, (low - value) / m)
+            scale = max(scale, 0.0)
+            mx, my = mx * scale, my * scale
+            ends.append((px + mx, py + my) if math.hypot(mx, my) > tol else None)
+        return ends
+
+    def _slide_outcome(self, at: tuple[float, float], end: tuple[float, float] | None, t: float) -> tuple[tuple[float, float], bool] | None:
+        """``(end, blocked)`` of the slide from ``at`` toward ``end`` stopped at parameter t,
+        or None if there is no slide or it adds less than ``tol``."""
+        if end is None:
+            return None
+        (px, py), (ex, ey) = at, end
+        if t >= 1.0:
+            return (ex, ey), False
+        if t * math.hypot(ex - px, ey - py) >= self.tol:
+            return (px + t * (ex - px), py + t * (ey - py)), True
+        return None
+
+    def _slide_ends(self, at: list[tuple[float, float]], targets: list) -> list[tuple[tuple[float, float], bool] | None]:
+        """The slides (:meth:`_slide_moves`) decided by the checker in one batched call: per
+        motion ``(end, blocked)``, or None when there is none or it adds less than ``tol``."""
+        ends = self._slide_moves(at, targets)
+        moving = [i for i, end in enumerate(ends) if end is not None]
+        result: list[tuple[tuple[float, float], bool] | None] = [None] * len(at)
+        if moving:
+            stops = _stopping_parameters(self.checker, np.array([at[i] for i in moving], dtype=float), np.array([ends[i] for i in moving], dtype=float)).tolist()
+            for i, t in zip(moving, stops):
+                result[i] = self._slide_outcome(at[i], ends[i], t)
+        return result
+
+    def _guess_stops(self, starts: np.ndarray, ends: np.ndarray) -> np.ndarray:
+        """A guess of the checker's stopping parameters: the first entry into a padded disk
+        (1.0 if none). Only a guess, which the checker confirms or not."""
+        obstacles = self.obstacles
+        delta = ends - starts
+        t = entering_parameter(
+            starts[:, 0, None] - obstacles.centres[None, :, 0],
+            starts[:, 1, None] - obstacles.centres[None, :, 1],
+            delta[:, 0, None],
+            delta[:, 1, None],
+            obstacles.padded_radii[None, :] ** 2,
+        )
+        first = t.min(axis=1)
+        return np.where(first <= 1.0, first, 1.0)
 
 
 # ------------------------------------------------------------------------------ PRM

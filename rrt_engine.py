@@ -23,6 +23,8 @@ and the batch is then run one sample at a time instead.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from geometry import segment_offset_distance_sq
@@ -222,19 +224,45 @@ def _insert(tree: Tree, done, source, snapped, tau, attach, slot, t, start, end,
 
 
 def extend_one_by_one(tree: Tree, alpha: np.ndarray, to_goal: np.ndarray, collision_checker, tol: float) -> tuple[int, int | None]:
-    """The same iterations as :func:`extend_batch`, one sample at a time (the reference)."""
+    """The same iterations as :func:`extend_batch`, one sample at a time.
+
+    Faster than a batch while the tree is small (then nearly every motion changes the
+    nearest points of the samples after it), and the reference the batch is checked
+    against.
+    """
     for k in range(len(alpha)):
-        nearest = tree.nearest_in_swath(alpha[k], tol)
-        if nearest.distance <= tol and not to_goal[k]:
-            continue
-        stop = collision_checker.stopping_parameter(nearest.point, alpha[k])
-        if stop >= 1.0:
-            end = alpha[k]
-        elif stop * nearest.distance < tol:
-            continue
+        qx, qy = float(alpha[k, 0]), float(alpha[k, 1])
+        xy = tree._xy  # re-read: the arrays are replaced when they grow
+        split = None
+        if tree._m == 0:
+            vertex = 0
+            px, py = float(xy[0, 0]), float(xy[0, 1])
+            distance = math.hypot(qx - px, qy - py)
         else:
-            end = nearest.point + stop * (alpha[k] - nearest.point)
-        vertex = nearest.vertex if nearest.edge is None else tree.split_edge(*nearest.edge, nearest.t)
+            slot, t, dist_sq = tree.nearest_edge(qx, qy)
+            distance = math.sqrt(dist_sq)
+            u, v = int(tree._eu[slot]), int(tree._ev[slot])
+            ax, ay = float(xy[u, 0]), float(xy[u, 1])
+            dx, dy = float(xy[v, 0]) - ax, float(xy[v, 1]) - ay
+            length = math.hypot(dx, dy)
+            # Nearest points within tol of an edge's end use that end's vertex.
+            if t * length <= tol:
+                vertex, px, py = u, ax, ay
+            elif (1.0 - t) * length <= tol:
+                vertex, px, py = v, float(xy[v, 0]), float(xy[v, 1])
+            else:
+                vertex, px, py, split = -1, ax + t * dx, ay + t * dy, (u, v, t)
+        if distance <= tol and not to_goal[k]:
+            continue  # a sample on the tree adds nothing
+        stop = collision_checker.stopping_parameter((px, py), (qx, qy))
+        if stop >= 1.0:
+            end = (qx, qy)
+        elif stop * distance < tol:
+            continue  # blocked at once
+        else:
+            end = (px + stop * (qx - px), py + stop * (qy - py))
+        if split is not None:
+            vertex = tree.split_edge(*split)
         new = tree.add_child(vertex, end)
         if to_goal[k] and stop >= 1.0:
             return k + 1, new
