@@ -16,6 +16,11 @@ samples is resolved together, with the result the one-at-a-time loop gives:
    step (:meth:`graph.Tree.add_children`), then those that start on a motion of the
    previous generation, and so on.
 
+The tree has the vertex positions and parent links of the one-at-a-time loop, up to
+rounding (a point on an edge split earlier in the batch is computed on the whole edge
+rather than on the piece: the same point, not always the same last bit); vertex ids may
+be numbered differently within a batch. tests/test_rrt_engine.py compares the two.
+
 Two samples of a batch whose nearest points fall within ``tol`` of each other on the
 same edge would, one at a time, share a vertex. That coincidence is rare (tol is tiny)
 and the batch is then run one sample at a time instead.
