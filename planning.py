@@ -636,6 +636,7 @@ class _Grower:
             # Slides end one clearance outside the padded disk they go round (at least rounding's worth).
             scale = max(abs(self.xmax), abs(self.ymax), float(np.max(np.abs(obstacles.centres))))
             self.margin = max(obstacles.padding, 1e-12 * scale)
+            self.padded_sq = obstacles.padded_radii**2
         self.boundary: set[tuple[float, float]] = set()
 
     # ----------------------------------------------------------------- a round
@@ -781,13 +782,14 @@ class _Grower:
         if not self.guess:
             return _stopping_parameters(self.checker, start, goal).tolist(), {}
         tol = self.tol
-        guess = self._guess_stops(start, goal).tolist()
+        guess, disk = self._guess_stops(start, goal)
+        guess = guess.tolist()
         rows, at = [], []
         for i, (t, p, g, d) in enumerate(zip(guess, start_l, goal_l, distance_l)):
             if t < 1.0:
                 rows.append(i)
                 at.append((p[0] + t * (g[0] - p[0]), p[1] + t * (g[1] - p[1])) if t * d >= tol else (p[0], p[1]))
-        proposed = self._slide_moves(at, [goal_l[i] for i in rows]) if rows else []
+        proposed = self._slide_moves(at, [goal_l[i] for i in rows], disk[rows]) if rows else []
         moving = [k for k, end in enumerate(proposed) if end is not None]
         slide_starts = np.array([at[k] for k in moving], dtype=float).reshape(-1, 2)
         slide_ends = np.array([proposed[k] for k in moving], dtype=float).reshape(-1, 2)
@@ -802,7 +804,7 @@ class _Grower:
         return stops, slides
 
     # ------------------------------------------------------------------ slides
-    def _slide_moves(self, at: list[tuple[float, float]], targets: list) -> list[tuple[float, float] | None]:
+    def _slide_moves(self, at: list[tuple[float, float]], targets: list, disk: np.ndarray | None = None) -> list[tuple[float, float] | None]:
         """The slides of blocked motions round the disk each one stopped at (before any stop).
 
         ``at`` are where motions toward ``targets`` stopped, each on (within the
@@ -815,19 +817,23 @@ class _Grower:
         decides how far it goes); it is clipped to the box (convex, so all of it stays
         inside).
 
+        ``disk`` (indices into the obstacle set) says which disk each motion stopped at
+        when known; else it is the one with the nearest padded boundary.
+
         Returns, per motion, the slide's end, or None when there is no slide (the motion
         does not press into the disk, or the slide would be shorter than ``tol``).
         """
         obstacles = self.obstacles
-        points = np.array(at, dtype=float)
         centres = obstacles.centres
-        # The disk each motion stopped at: the nearest padded boundary (chunks bound memory).
-        disk = np.empty(len(points), dtype=np.int64)
-        rows = max(1, (1 << 18) // len(centres))
-        for begin in range(0, len(points), rows):
-            part = points[begin : begin + rows]
-            gap = np.hypot(part[:, None, 0] - centres[None, :, 0], part[:, None, 1] - centres[None, :, 1]) - obstacles.padded_radii[None, :]
-            disk[begin : begin + rows] = np.argmin(gap, axis=1)
+        if disk is None:
+            # The nearest padded boundary (chunks bound memory).
+            points = np.array(at, dtype=float)
+            disk = np.empty(len(points), dtype=np.int64)
+            rows = max(1, (1 << 18) // len(centres))
+            for begin in range(0, len(points), rows):
+                part = points[begin : begin + rows]
+                gap = np.hypot(part[:, None, 0] - centres[None, :, 0], part[:, None, 1] - centres[None, :, 1]) - obstacles.padded_radii[None, :]
+                disk[begin : begin + rows] = np.argmin(gap, axis=1)
         centre_l = centres[disk].tolist()
         padded_l = obstacles.padded_radii[disk].tolist()
         tol, margin, wrap_max = self.tol, self.margin, _SLIDE_WRAP
@@ -893,9 +899,9 @@ class _Grower:
                 result[i] = self._slide_outcome(at[i], ends[i], t)
         return result
 
-    def _guess_stops(self, starts: np.ndarray, ends: np.ndarray) -> np.ndarray:
+    def _guess_stops(self, starts: np.ndarray, ends: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """A guess of the checker's stopping parameters: the first entry into a padded disk
-        (1.0 if none). Only a guess, which the checker confirms or not."""
+        (1.0 if none), and that disk's index. Only a guess, which the checker confirms or not."""
         obstacles = self.obstacles
         delta = ends - starts
         t = entering_parameter(
@@ -903,10 +909,11 @@ class _Grower:
             starts[:, 1, None] - obstacles.centres[None, :, 1],
             delta[:, 0, None],
             delta[:, 1, None],
-            obstacles.padded_radii[None, :] ** 2,
+            self.padded_sq[None, :],
         )
-        first = t.min(axis=1)
-        return np.where(first <= 1.0, first, 1.0)
+        disk = t.argmin(axis=1)
+        first = t[np.arange(len(t)), disk]
+        return np.where(first <= 1.0, first, 1.0), disk
 
 
 # ------------------------------------------------------------------------------ PRM
