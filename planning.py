@@ -464,9 +464,9 @@ def rrt_connect(
     of the motion toward alpha. The other tree, T_b, then extends toward each new q_s in
     the same way, to its own stopping configuration; when it reaches a q_s the trees
     meet, and the path is qI ... q_s ... qG. The first sample is qG itself, so a free
-    straight line is found at once.
+    straight line is found in the first round.
 
-    Samples come in rounds (16 at first, then sized so that about 16 per round extend
+    Samples come in rounds (16 at first, then sized so that about 8 per round extend
     T_a): a round's nearest points are those of the trees as they were when it began
     (one vectorised query), its motions are decided by one batched call of the checker,
     and T_b reaches for all of the round's new vertices, in order, in the next step.
@@ -501,9 +501,9 @@ def rrt_connect(
             motions shorter than this add nothing.
         rng: random generator (a fresh unseeded one by default).
         time_limit: seconds (None: none).
-        domain_radius: the dynamic-domain radius (a length); None: twice the median
-            C-space obstacle radius (r + r_o), at least 1 % of the box's diagonal;
-            ``math.inf``: no dynamic domain.
+        domain_radius: the dynamic-domain radius (a length); None: five median C-space
+            obstacle radii (r + r_o), at least 1 % of the box's diagonal (5 % without
+            obstacles); ``math.inf``: no dynamic domain.
         slide: whether blocked motions slide round the disk they hit.
 
     Returns:
@@ -548,11 +548,10 @@ def rrt_connect(
         reason = termination.reason(iterations)
         if reason is not None:
             break
+        count = round_size if numIt is None else max(1, min(round_size, numIt - iterations))
+        samples = low + rng.random((count, 2)) * span
         if rounds == 0:
-            samples = goal[None, :]  # the straight line first
-        else:
-            count = round_size if numIt is None else max(1, min(round_size, numIt - iterations))
-            samples = low + rng.random((count, 2)) * span
+            samples[0] = goal  # the straight line first
         rounds += 1
         # Balanced: the smaller tree grows toward the samples (ties: the start tree).
         a_side = 0 if trees.start_tree.num_vertices() <= trees.goal_tree.num_vertices() else 1
@@ -601,7 +600,8 @@ def _default_domain_radius(cspace: Sequence[Sequence[float]], obstacles: DiskObs
     floor = 0.01 * math.hypot(xmax - xmin, ymax - ymin)
     if obstacles is None or len(obstacles) == 0:
         return 5.0 * floor
-    return max(_DOMAIN_FACTOR * float(np.median(obstacles.radii)), floor)
+    radii = np.sort(obstacles.radii)
+    return max(_DOMAIN_FACTOR * float(radii[len(radii) // 2]), floor)
 
 
 def _stopping_parameters(collision_checker: CollisionChecker, starts: np.ndarray, ends: np.ndarray) -> np.ndarray:
