@@ -648,8 +648,7 @@ class _Grower:
         configuration; a blocked motion then slides round the disk it stopped at. Without
         ``connect``, targets outside the dynamic domain or on the swath already are
         skipped; with it (T_b reaching for T_a's vertices), a target within ``tol`` of the
-        swath over a free segment is reached where it is. An edge is split at most once
-        per round: a later target that would split it again waits for another round.
+        swath over a free segment is reached where it is.
 
         Returns ``(index, vertex, q, reached)`` for every target that added something, in
         order: its index in ``targets``, the vertex at the end q of what it added, and
@@ -658,20 +657,9 @@ class _Grower:
         tol, boundary = self.tol, self.boundary
         points, attach, slot, t_edge, dist_sq = self._nearest(targets)
         rows = np.arange(len(targets)) if connect else self._extendable(points, attach, slot, dist_sq)
-        rows_l, attach_l, slot_l, t_l = rows.tolist(), attach[rows].tolist(), slot[rows].tolist(), t_edge[rows].tolist()
-        # One split per edge per round.
-        keep, split_slots = [], set()
-        for i, (vertex, edge) in enumerate(zip(attach_l, slot_l)):
-            if vertex < 0:
-                if edge in split_slots:
-                    continue
-                split_slots.add(edge)
-            keep.append(i)
-        if not keep:
+        if rows.size == 0:
             return []
-        if len(keep) < len(rows_l):
-            rows = rows[keep]
-            rows_l, attach_l, slot_l, t_l = rows.tolist(), [attach_l[i] for i in keep], [slot_l[i] for i in keep], [t_l[i] for i in keep]
+        attach_l = attach[rows].tolist()
         start, goal = points[rows], targets[rows]
         start_l, goal_l = start.tolist(), goal.tolist()
         distance_l = np.sqrt(dist_sq[rows]).tolist()
@@ -704,26 +692,36 @@ class _Grower:
                     slides[i] = slid
                     if slid[1]:
                         boundary.add(slid[0])
-        # Insert in order: split (if the nearest point is inside an edge), motion, slide.
-        tree = self.tree
-        out = []
+        # Insert: one batched call for the first vertex of every extension (the motion's
+        # end, or the slide's when blocked at once; edges split where needed, several
+        # splits of one edge chained in order), one more for slides after a motion.
+        rows_l = rows.tolist()
+        out: list[tuple[int, int, tuple[float, float], bool]] = []
+        inserted, child_xy = [], []
         for i, first in enumerate(firsts):
             slid = slides.get(i)
             if first is None and slid is None:
                 continue
-            vertex = attach_l[i]
-            if vertex < 0:
-                vertex = tree.split_edge(int(tree._eu[slot_l[i]]), int(tree._ev[slot_l[i]]), t_l[i])
-            if connect and distance_l[i] <= tol and stops[i] >= 1.0:
-                out.append((rows_l[i], vertex, (start_l[i][0], start_l[i][1]), True))
+            if connect and attach_l[i] >= 0 and distance_l[i] <= tol and stops[i] >= 1.0:
+                # The target is at a vertex of this tree already (within tol, over a free segment).
+                out.append((rows_l[i], attach_l[i], (start_l[i][0], start_l[i][1]), True))
                 continue
-            tip = first
-            if first is not None:
-                vertex = tree.add_child(vertex, first)
-            if slid is not None:
-                vertex = tree.add_child(vertex, slid[0])
-                tip = slid[0]
-            out.append((rows_l[i], vertex, tip, slid is None and stops[i] >= 1.0))
+            inserted.append(i)
+            child_xy.append(first if first is not None else slid[0])
+        if inserted:
+            tree = self.tree
+            chosen = rows[inserted]
+            ids = tree.add_children(attach[chosen], slot[chosen], t_edge[chosen], points[chosen], np.array(child_xy, dtype=float)).tolist()
+            then = [k for k, i in enumerate(inserted) if firsts[i] is not None and i in slides]
+            if then:
+                ends = np.array([slides[inserted[k]][0] for k in then], dtype=float)
+                more = tree.add_children(np.array([ids[k] for k in then], dtype=np.int64), np.full(len(then), -1, dtype=np.int64), np.zeros(len(then)), ends, ends).tolist()
+                for k, vertex in zip(then, more):
+                    ids[k] = vertex
+                    child_xy[k] = slides[inserted[k]][0]
+            for k, i in enumerate(inserted):
+                out.append((rows_l[i], ids[k], child_xy[k], i not in slides and stops[i] >= 1.0))
+        out.sort()
         return out
 
     def _nearest(self, targets: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
