@@ -10,11 +10,10 @@ only on request (:meth:`Graph.get_edge`), for users and for drawing.
 from __future__ import annotations
 
 import importlib.util
-import itertools
 import math
 import os
 import sys
-from typing import Any, Iterator, Sequence
+from typing import Any, Sequence
 
 import numpy as np
 

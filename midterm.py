@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import math
 import time
-from numbers import Integral, Real
+from numbers import Integral
 from typing import Any, Sequence
 
 import numpy as np
@@ -39,6 +39,7 @@ from planning import (
     rrt_connect,
     shortcut_path,
 )
+from validation import finite_number, real_number, workspace
 
 __all__ = [
     "ALGORITHMS",
@@ -57,20 +58,6 @@ DEFAULT_MAX_ITERATIONS = 2_000_000
 DEFAULT_TIME_LIMIT = 10.0
 #: the planners behind ``algorithm=``: single-tree RRT, balanced bidirectional RRT, PRM
 ALGORITHMS = ("rrt", "rrt_connect", "prm")
-
-
-def _real(value: Any, what: str) -> float:
-    """``value`` as a float; TypeError unless it is a real number (bools excluded)."""
-    if isinstance(value, bool) or not isinstance(value, (Real, np.integer, np.floating)):
-        raise TypeError(f"{what} must be a real number, got {value!r}")
-    return float(value)
-
-
-def _finite(value: Any, what: str) -> float:
-    number = _real(value, what)
-    if not math.isfinite(number):
-        raise ValueError(f"{what} must be finite, got {value!r}")
-    return number
 
 
 class CircularMobileRobotPathPlanning:
@@ -122,19 +109,9 @@ class CircularMobileRobotPathPlanning:
         algorithm: str = "rrt",
         shortcut: bool = False,
     ):
-        self.robot_radius = _finite(robot_radius, "robot_radius")
-        if self.robot_radius < 0:
-            raise ValueError(f"robot_radius must be >= 0, got {robot_radius!r}")
-        self.Xmax = _finite(Xmax, "Xmax")
-        self.Ymax = _finite(Ymax, "Ymax")
-        for name, value in (("Xmax", self.Xmax), ("Ymax", self.Ymax)):
-            if value <= 2 * self.robot_radius:
-                raise ValueError(
-                    f"{name} = {value:g} must be larger than the robot's diameter 2r = {2 * self.robot_radius:g}, "
-                    f"or the robot does not fit in the workspace"
-                )
+        self.robot_radius, self.Xmax, self.Ymax = workspace(robot_radius, Xmax, Ymax)
         self.obstacles = parse_circular_obstacles(circular_obstacles)
-        self.pr = _finite(pr, "pr")
+        self.pr = finite_number(pr, "pr")
         if not 0.0 <= self.pr <= 1.0:
             raise ValueError(f"pr is a probability and must lie in [0, 1], got {pr!r}")
         if seed is not None and (isinstance(seed, bool) or not isinstance(seed, Integral)):
@@ -149,7 +126,7 @@ class CircularMobileRobotPathPlanning:
                 raise ValueError(f"max_iterations must be at least 1, got {max_iterations!r}")
             max_iterations = int(max_iterations)
         if time_limit is not None:
-            time_limit = _real(time_limit, "time_limit")
+            time_limit = real_number(time_limit, "time_limit")
             if not time_limit > 0 or math.isnan(time_limit):
                 raise ValueError(f"time_limit must be positive seconds, got {time_limit!r}")
             if math.isinf(time_limit):
@@ -159,10 +136,10 @@ class CircularMobileRobotPathPlanning:
         self.max_iterations = max_iterations
         self.time_limit = time_limit
         scale = max(self.Xmax, self.Ymax)
-        self.clearance = 1e-9 * scale if clearance is None else _finite(clearance, "clearance")
+        self.clearance = 1e-9 * scale if clearance is None else finite_number(clearance, "clearance")
         if self.clearance < 0:
             raise ValueError(f"clearance must be >= 0, got {clearance!r}")
-        self.tol = 1e-7 * scale if tol is None else _finite(tol, "tol")
+        self.tol = 1e-7 * scale if tol is None else finite_number(tol, "tol")
         if self.tol < 0:
             raise ValueError(f"tol must be >= 0, got {tol!r}")
         r = self.robot_radius
@@ -189,7 +166,7 @@ class CircularMobileRobotPathPlanning:
             raise TypeError(f"{name} must be (x, y) or (x, y, theta), got {q!r}")
         if len(q) not in (2, 3):
             raise ValueError(f"{name} must have 2 entries (x, y) or 3 (x, y, theta), got {len(q)}: {q!r}")
-        values = tuple(_finite(v, f"{name}[{i}]") for i, v in enumerate(q))
+        values = tuple(finite_number(v, f"{name}[{i}]") for i, v in enumerate(q))
         (xmin, xmax), (ymin, ymax) = self.cspace
         for axis, value, low, high, size in (("x", values[0], xmin, xmax, self.Xmax), ("y", values[1], ymin, ymax, self.Ymax)):
             if not low <= value <= high:

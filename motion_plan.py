@@ -26,10 +26,11 @@ Conventions:
 from __future__ import annotations
 
 import math
-from numbers import Real
 from typing import Any, Iterable, Sequence
 
 import numpy as np
+
+from validation import finite_number
 
 __all__ = [
     "ANGLE_ZERO",
@@ -70,23 +71,13 @@ def normalize_angle(theta: Any) -> Any:
 
 
 # --------------------------------------------------------------- validation
-def _number(value: Any, what: str) -> float:
-    """``value`` as a finite float; TypeError unless a real number, ValueError if not finite."""
-    if isinstance(value, bool) or not isinstance(value, (Real, np.integer, np.floating)):
-        raise TypeError(f"{what} must be a real number, got {value!r}")
-    number = float(value)
-    if not math.isfinite(number):
-        raise ValueError(f"{what} must be finite, got {value!r}")
-    return number
-
-
 def _configuration(q: Any, name: str) -> tuple[float, float, float]:
     """``(x, y)`` or ``(x, y, theta)`` as three floats (heading 0 for two entries)."""
     if isinstance(q, (str, bytes)) or not hasattr(q, "__len__"):
         raise TypeError(f"{name} must be (x, y) or (x, y, theta), got {q!r}")
     if len(q) not in (2, 3):
         raise ValueError(f"{name} must have 2 entries (x, y) or 3 (x, y, theta), got {len(q)}: {q!r}")
-    values = [_number(v, f"{name}[{i}]") for i, v in enumerate(q)]
+    values = [finite_number(v, f"{name}[{i}]") for i, v in enumerate(q)]
     return (values[0], values[1], values[2] if len(values) == 3 else 0.0)
 
 
@@ -104,7 +95,7 @@ def _path_points(p: Any) -> list[tuple[float, float]]:
             raise TypeError(f"p[{i}] must be an (x, y) point, got {point!r}")
         if len(point) != 2:
             raise ValueError(f"p[{i}] must have 2 entries (x, y), got {len(point)}: {point!r}")
-        points.append((_number(point[0], f"p[{i}][0]"), _number(point[1], f"p[{i}][1]")))
+        points.append((finite_number(point[0], f"p[{i}][0]"), finite_number(point[1], f"p[{i}][1]")))
     return points
 
 
@@ -119,7 +110,7 @@ def _motions(motions: Any) -> list[tuple[str, float]]:
         kind, amount = motion
         if kind not in ("R", "T"):
             raise ValueError(f"motion {i} has kind {kind!r}: it must be 'R' (rotate) or 'T' (translate)")
-        checked.append((kind, _number(amount, f"motion {i} ({kind}) amount")))
+        checked.append((kind, finite_number(amount, f"motion {i} ({kind}) amount")))
     return checked
 
 
@@ -341,7 +332,7 @@ class MotionParameterisation:
     """
 
     def __init__(self, qI: Sequence[float], motions: Iterable[Motion], rotation_radius: float = 1.0):
-        radius = _number(rotation_radius, "rotation_radius")
+        radius = finite_number(rotation_radius, "rotation_radius")
         if not radius > 0:
             raise ValueError(f"rotation_radius must be positive (a zero radius makes rotations take no time), got {rotation_radius!r}")
         self.motions = _motions(motions)
@@ -376,7 +367,7 @@ class MotionParameterisation:
         """
         scalar = np.ndim(s) == 0
         if scalar:
-            _number(s, "s")
+            finite_number(s, "s")
         values = np.asarray(s, dtype=float)
         if not np.all(np.isfinite(values)) or np.any(values < 0.0) or np.any(values > 1.0):
             raise ValueError(f"s must lie in [0, 1], got {s!r}")

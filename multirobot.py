@@ -39,7 +39,6 @@ import sys
 import time
 from dataclasses import dataclass
 from decimal import Decimal
-from numbers import Real
 from typing import Any, Callable, Sequence
 
 import numpy as np
@@ -47,6 +46,7 @@ import numpy as np
 from geometry import point_segment_distance, segment_segment_distance, timed_min_distance
 from graph import frontiers
 from obstacle import parse_circular_obstacles
+from validation import finite_number, workspace
 
 __all__ = [
     "TwoRobotGridPlanning",
@@ -77,16 +77,6 @@ MAX_GRID_POINTS = 1_000_000
 _TABULATE_LIMIT = 20_000
 _CHECKS = ("segments", "timed")
 _SEARCHES = ("astar", "bfs")
-
-
-def _real(value: Any, what: str) -> float:
-    """``value`` as a finite float; TypeError unless a real number (bools excluded)."""
-    if isinstance(value, bool) or not isinstance(value, (Real, np.integer, np.floating)):
-        raise TypeError(f"{what} must be a real number, got {value!r}")
-    number = float(value)
-    if not math.isfinite(number):
-        raise ValueError(f"{what} must be finite, got {value!r}")
-    return number
 
 
 def _grid_coordinates(step: float, count: int) -> list[float]:
@@ -169,19 +159,10 @@ class TwoRobotGridPlanning:
         search: str = "astar",
         max_expansions: int | None = None,
     ):
-        self.robot_radius = _real(robot_radius, "robot_radius")
-        if self.robot_radius < 0:
-            raise ValueError(f"robot_radius must be >= 0, got {robot_radius!r}")
-        self.Xmax = _real(Xmax, "Xmax")
-        self.Ymax = _real(Ymax, "Ymax")
-        for name, value in (("Xmax", self.Xmax), ("Ymax", self.Ymax)):
-            if value <= 2 * self.robot_radius:
-                raise ValueError(
-                    f"{name} = {value:g} must be larger than the robot's diameter 2r = {2 * self.robot_radius:g}"
-                )
+        self.robot_radius, self.Xmax, self.Ymax = workspace(robot_radius, Xmax, Ymax)
         self.obstacles = parse_circular_obstacles(circular_obstacles)
-        self.dx = _real(dx, "dx")
-        self.dy = _real(dy, "dy")
+        self.dx = finite_number(dx, "dx")
+        self.dy = finite_number(dy, "dy")
         for name, value in (("dx", self.dx), ("dy", self.dy)):
             if value <= 0:
                 raise ValueError(f"{name} must be positive, got {value!r}")
@@ -385,7 +366,7 @@ class TwoRobotGridPlanning:
             raise TypeError(f"{name} must be an (x, y) grid point, got {q!r}")
         if len(q) not in (2, 3):
             raise ValueError(f"{name} must be (x, y) (or (x, y, theta), theta ignored), got {len(q)} entries: {q!r}")
-        x, y = (_real(v, f"{name}[{k}]") for k, v in enumerate(q[:2]))
+        x, y = (finite_number(v, f"{name}[{k}]") for k, v in enumerate(q[:2]))
         r = self.robot_radius
         indices = []
         for axis, value, size, step, coords in (("x", x, self.Xmax, self.dx, self.xs), ("y", y, self.Ymax, self.dy, self.ys)):

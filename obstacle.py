@@ -10,13 +10,10 @@ many obstacles, a uniform grid limits each segment query to the obstacles near i
 from __future__ import annotations
 
 import math
-from numbers import Real
 from typing import Any, Iterable, Sequence
 
 import numpy as np
 from numpy.typing import ArrayLike
-
-from index_arrays import expand_ranges
 
 from geometry import (
     entering_parameter,
@@ -26,6 +23,8 @@ from geometry import (
     point_segment_distance_sq,
     segment_offset_distance_sq,
 )
+from index_arrays import expand_ranges
+from validation import finite_number
 
 __all__ = [
     "Obstacle",
@@ -110,14 +109,6 @@ def construct_cspace_obstacle(obstacle: CircularObstacle, robot_radius: float) -
     return CircularObstacle(obstacle.x, obstacle.y, obstacle.r + robot_radius)
 
 
-def _finite_number(value: Any) -> float | None:
-    """``value`` as a float if it is a real, finite number (bools excluded), else None."""
-    if isinstance(value, bool) or not isinstance(value, (Real, np.integer, np.floating)):
-        return None
-    f = float(value)
-    return f if math.isfinite(f) else None
-
-
 def parse_circular_obstacles(circular_obstacles: Iterable[Any]) -> np.ndarray:
     """Read obstacles given as ``(x, y, r)`` sequences or objects with ``.x``, ``.y``, ``.r``.
 
@@ -148,14 +139,7 @@ def parse_circular_obstacles(circular_obstacles: Iterable[Any]) -> np.ndarray:
             raise TypeError(
                 f"obstacle {index} must be (x, y, r) or have attributes .x .y .r, got {type(item).__name__}: {item!r}"
             )
-        parsed = []
-        for name, value in zip(("x", "y", "r"), values):
-            number = _finite_number(value)
-            if number is None:
-                if isinstance(value, bool) or not isinstance(value, (Real, np.integer, np.floating)):
-                    raise TypeError(f"obstacle {index}: {name} must be a real number, got {value!r}")
-                raise ValueError(f"obstacle {index}: {name} must be finite, got {value!r}")
-            parsed.append(number)
+        parsed = [finite_number(value, f"obstacle {index}: {name}") for name, value in zip(("x", "y", "r"), values)]
         if parsed[2] <= 0.0:
             raise ValueError(f"obstacle {index}: radius must be positive, got {parsed[2]!r}")
         rows.append(parsed)
