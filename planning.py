@@ -1109,7 +1109,7 @@ class ProbabilisticRoadmap:
         low = np.array([xmin, ymin])
         span = np.array([xmax - xmin, ymax - ymin])
         drawn = 0
-        block = 4096
+        block = 2048  # termination is asked between blocks
         while drawn < num_samples:
             if termination is not None and drawn and termination.reason(drawn) is not None:
                 break
@@ -1193,6 +1193,8 @@ class ProbabilisticRoadmap:
 
     #: bridging tries at most this many pairs (times k) between the query's components
     BRIDGE_PAIRS = 64
+    #: ... and asks at most this many (vertex, vertex) distances of the nearest-neighbour search
+    BRIDGE_WORK = 1 << 22
 
     def _bridge(self, u: int, v: int) -> bool:
         """Try to join the components of vertices u and v directly; True if joined.
@@ -1207,6 +1209,9 @@ class ProbabilisticRoadmap:
         side_u = np.flatnonzero(roots == ru)
         side_v = np.flatnonzero(roots == rv)
         small, large = (side_u, side_v) if len(side_u) <= len(side_v) else (side_v, side_u)
+        if len(small) * len(large) > self.BRIDGE_WORK:
+            # Bounded work: an evenly spread subset of the smaller component asks.
+            small = small[np.linspace(0, len(small) - 1, max(1, self.BRIDGE_WORK // len(large))).astype(np.int64)]
         vertices = self.graph.vertices
         near = _k_nearest(vertices[large], vertices[small], self.k, self.cspace)
         a = np.repeat(small, self.k)
