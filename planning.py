@@ -422,6 +422,7 @@ _SEQUENTIAL_BELOW = 32
 # collision checker's exact stopping parameter or segment test.
 
 # Imported here, with the planners that need them, to keep this section self-contained.
+from geometry import entering_parameter  # noqa: E402
 from graph import GraphCC, TreePair  # noqa: E402
 
 __all__ += ["rrt_connect", "ProbabilisticRoadmap", "prm", "shortcut_path"]
@@ -436,6 +437,8 @@ _ROUND_EXTENDED = 8
 _SLIDE_WRAP = 2.0
 #: the default dynamic-domain radius, in median C-space obstacle radii
 _DOMAIN_FACTOR = 5.0
+#: up to this many disks, motions' stops are guessed so that slides are decided with them
+_GUESS_MAX_DISKS = 64
 
 
 def rrt_connect(
@@ -465,9 +468,8 @@ def rrt_connect(
 
     Samples come in rounds (16 at first, then sized so that about 8 per round extend
     T_a): a round's nearest points are those of the trees as they were when it began
-    (one vectorised query), its motions are decided by one batched call of the checker
-    and their slides by another, and T_b reaches for all of the round's new vertices in
-    the same way in the next step.
+    (one vectorised query), its motions are decided by one batched call of the checker,
+    and T_b reaches for all of the round's new vertices, in order, in the next step.
     With rounds of one sample this is the book's algorithm; rounds make it a handful of
     numpy calls per round instead of per sample, and the tree that grows is chosen anew
     each round.
@@ -629,10 +631,12 @@ class _Grower:
         self.tol = float(tol)
         self.domain_radius_sq = float(domain_radius) ** 2
         self.obstacles = obstacles
+        self.guess = obstacles is not None and len(obstacles) <= _GUESS_MAX_DISKS
         if obstacles is not None:
             # Slides end one clearance outside the padded disk they go round (at least rounding's worth).
             scale = max(abs(self.xmax), abs(self.ymax), float(np.max(np.abs(obstacles.centres))))
             self.margin = max(obstacles.padding, 1e-12 * scale)
+            self.padded_sq = obstacles.padded_radii**2
         self.boundary: set[tuple[float, float]] = set()
 
     # ----------------------------------------------------------------- a round
@@ -659,7 +663,7 @@ class _Grower:
         start, goal = points[rows], targets[rows]
         start_l, goal_l = start.tolist(), goal.tolist()
         distance_l = np.sqrt(dist_sq[rows]).tolist()
-        stops = _stopping_parameters(self.checker, start, goal).tolist()
+        stops, decided_slides = self._decide(start, goal, start_l, goal_l, distance_l)
         # Where each motion ends: its target, its stop, or nowhere (blocked at once).
         firsts: list[tuple[float, float] | None] = []
         blocked: list[int] = []
@@ -676,11 +680,14 @@ class _Grower:
                 if attach_l[i] >= 0:
                     boundary.add((p[0], p[1]))
                 firsts.append(None)
-        # Slides of the blocked motions, all decided in one more batched call.
         slides: dict[int, tuple[tuple[float, float], bool]] = {}
         if blocked and self.obstacles is not None:
-            at = [firsts[i] or (start_l[i][0], start_l[i][1]) for i in blocked]
-            for i, slid in zip(blocked, self._slide_ends(at, [goal_l[i] for i in blocked])):
+            undecided = [i for i in blocked if i not in decided_slides]
+            if undecided:
+                at = [firsts[i] or (start_l[i][0], start_l[i][1]) for i in undecided]
+                decided_slides.update(zip(undecided, self._slide_ends(at, [goal_l[i] for i in undecided])))
+            for i in blocked:
+                slid = decided_slides[i]
                 if slid is not None:
                     slides[i] = slid
                     if slid[1]:
@@ -761,8 +768,41 @@ class _Grower:
                         active[j] = False
         return np.flatnonzero(active)
 
+    def _decide(self, start: np.ndarray, goal: np.ndarray, start_l: list, goal_l: list, distance_l: list) -> tuple[list[float], dict[int, tuple[tuple[float, float], bool] | None]]:
+        """The motions' stopping parameters, and the slides of those whose stop was guessed.
+
+        With few disks, the stops are guessed first (the first entry into a padded disk),
+        the slides proposed from the guessed stops, and motions and slides decided by the
+        checker in one batched call; a slide counts only where the checker's stop is the
+        guess exactly. Otherwise the motions alone are decided. Returns ``(stops,
+        slides)`` with ``slides[i]`` as :meth:`_slide_ends` gives it.
+        """
+        if not self.guess:
+            return _stopping_parameters(self.checker, start, goal).tolist(), {}
+        tol = self.tol
+        guess, disk = self._guess_stops(start, goal)
+        guess = guess.tolist()
+        rows, at = [], []
+        for i, (t, p, g, d) in enumerate(zip(guess, start_l, goal_l, distance_l)):
+            if t < 1.0:
+                rows.append(i)
+                at.append((p[0] + t * (g[0] - p[0]), p[1] + t * (g[1] - p[1])) if t * d >= tol else (p[0], p[1]))
+        proposed = self._slide_moves(at, [goal_l[i] for i in rows], disk[rows]) if rows else []
+        moving = [k for k, end in enumerate(proposed) if end is not None]
+        slide_starts = np.array([at[k] for k in moving], dtype=float).reshape(-1, 2)
+        slide_ends = np.array([proposed[k] for k in moving], dtype=float).reshape(-1, 2)
+        decided = _stopping_parameters(self.checker, np.concatenate((start, slide_starts)), np.concatenate((goal, slide_ends))).tolist()
+        count = len(start_l)
+        stops = decided[:count]
+        slide_t = dict(zip(moving, decided[count:]))
+        slides = {}
+        for k, i in enumerate(rows):
+            if stops[i] == guess[i]:
+                slides[i] = self._slide_outcome(at[k], proposed[k], slide_t.get(k, 0.0))
+        return stops, slides
+
     # ------------------------------------------------------------------ slides
-    def _slide_moves(self, at: list[tuple[float, float]], targets: list) -> list[tuple[float, float] | None]:
+    def _slide_moves(self, at: list[tuple[float, float]], targets: list, disk: np.ndarray | None = None) -> list[tuple[float, float] | None]:
         """The slides of blocked motions round the disk each one stopped at (before any stop).
 
         ``at`` are where motions toward ``targets`` stopped, each on (within the
@@ -775,21 +815,23 @@ class _Grower:
         decides how far it goes); it is clipped to the box (convex, so all of it stays
         inside).
 
-        The disk a motion stopped at is the one with the nearest padded boundary.
+        ``disk`` (indices into the obstacle set) says which disk each motion stopped at
+        when known; else it is the one with the nearest padded boundary.
 
         Returns, per motion, the slide's end, or None when there is no slide (the motion
         does not press into the disk, or the slide would be shorter than ``tol``).
         """
         obstacles = self.obstacles
         centres = obstacles.centres
-        # The nearest padded boundary (chunks bound memory).
-        points = np.array(at, dtype=float)
-        disk = np.empty(len(points), dtype=np.int64)
-        rows = max(1, (1 << 18) // len(centres))
-        for begin in range(0, len(points), rows):
-            part = points[begin : begin + rows]
-            gap = np.hypot(part[:, None, 0] - centres[None, :, 0], part[:, None, 1] - centres[None, :, 1]) - obstacles.padded_radii[None, :]
-            disk[begin : begin + rows] = np.argmin(gap, axis=1)
+        if disk is None:
+            # The nearest padded boundary (chunks bound memory).
+            points = np.array(at, dtype=float)
+            disk = np.empty(len(points), dtype=np.int64)
+            rows = max(1, (1 << 18) // len(centres))
+            for begin in range(0, len(points), rows):
+                part = points[begin : begin + rows]
+                gap = np.hypot(part[:, None, 0] - centres[None, :, 0], part[:, None, 1] - centres[None, :, 1]) - obstacles.padded_radii[None, :]
+                disk[begin : begin + rows] = np.argmin(gap, axis=1)
         centre_l = centres[disk].tolist()
         padded_l = obstacles.padded_radii[disk].tolist()
         tol, margin, wrap_max = self.tol, self.margin, _SLIDE_WRAP
@@ -854,6 +896,22 @@ class _Grower:
             for i, t in zip(moving, stops):
                 result[i] = self._slide_outcome(at[i], ends[i], t)
         return result
+
+    def _guess_stops(self, starts: np.ndarray, ends: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """A guess of the checker's stopping parameters: the first entry into a padded disk
+        (1.0 if none), and that disk's index. Only a guess, which the checker confirms or not."""
+        obstacles = self.obstacles
+        delta = ends - starts
+        t = entering_parameter(
+            starts[:, 0, None] - obstacles.centres[None, :, 0],
+            starts[:, 1, None] - obstacles.centres[None, :, 1],
+            delta[:, 0, None],
+            delta[:, 1, None],
+            self.padded_sq[None, :],
+        )
+        disk = t.argmin(axis=1)
+        first = t[np.arange(len(t)), disk]
+        return np.where(first <= 1.0, first, 1.0), disk
 
 
 # ------------------------------------------------------------------------------ PRM
