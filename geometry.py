@@ -237,7 +237,7 @@ def grid_cells_on_segments(
     else:
         delta = g1 - g0
         # Parameters where each coordinate crosses 0 or its grid size (kept inside [0, 1]).
-        with np.errstate(divide="ignore", invalid="ignore"):
+        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
             crossings = np.concatenate(((0.0 - g0) / delta, (size - g0) / delta), axis=1)
         crossings = np.where(np.isfinite(crossings) & (crossings > 0.0) & (crossings < 1.0), crossings, 1.0)
         cuts = np.sort(np.concatenate((np.zeros((m, 1)), crossings, np.ones((m, 1))), axis=1), axis=1)

@@ -21,7 +21,7 @@ from edge import EdgeStraight
 from geometry import grid_cells_on_segments, grid_index
 from index_arrays import expand_ranges, run_sizes, run_starts
 
-__all__ = ["Graph", "Tree", "GraphCC", "SwathNearest", "frontiers"]
+__all__ = ["Graph", "Tree", "TreePair", "GraphCC", "SwathNearest", "frontiers"]
 
 
 def _load_frontiers():
@@ -512,6 +512,39 @@ class Tree(Graph):
         self._child_slot[w] = self._m - 1
         self._parent[child] = w
         return w
+
+    def nearest_points(self, queries: np.ndarray, tol: float) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """:meth:`nearest_in_swath` for many queries at once, as arrays.
+
+        Args:
+            queries: (K, 2) points.
+            tol: a nearest point within this length of an edge's end is that end's vertex.
+
+        Returns:
+            ``(points, vertex, slot, t, dist_sq)``: the nearest points (K, 2); the vertex id
+            where a point is a vertex, else -1; the edge slot holding the point (-1 when
+            the tree is only its root) and the point's parameter on it from the slot's
+            origin, the parent (0 or 1 at a vertex); and the squared distance from each
+            query to its true nearest point (before snapping to a vertex).
+        """
+        count = len(queries)
+        if self._m == 0:
+            points = np.repeat(self._xy[:1], count, axis=0)
+            offset = queries - points
+            return points, np.zeros(count, dtype=np.int64), np.full(count, -1, dtype=np.int64), np.zeros(count), np.einsum("ij,ij->i", offset, offset)
+        slot, t, dist_sq = self.nearest_edges(queries)
+        origin = self._ea[slot]
+        step = self._eb[slot] - origin
+        length = np.hypot(step[:, 0], step[:, 1])
+        at_origin = t * length <= tol
+        at_end = ~at_origin & ((1.0 - t) * length <= tol)
+        vertex = np.where(at_origin, self._eu[slot], np.where(at_end, self._ev[slot], -1))
+        t = np.where(at_origin, 0.0, np.where(at_end, 1.0, t))
+        return origin + t[:, None] * step, vertex, slot, t, dist_sq
+
+    def edge_vertices(self, slot: int) -> tuple[int, int]:
+        """(parent, child) ids of the edge in ``slot``."""
+        return int(self._eu[slot]), int(self._ev[slot])
 
     def add_children(
         self,

@@ -327,8 +327,18 @@ class DiskObstacleSet:
                 delta[:, 1, None],
                 self.padded_sq[None, :],
             )
-            rows, disks = np.nonzero(t <= 1.0)
-            self._record_hits(starts, delta, rows, disks, t[rows, disks], first, blocking)
+            first = t[np.arange(count), t.argmin(axis=1)]
+            # A motion ending inside a padded disk it enters may be excused (see
+            # _record_hits); only rows where that can happen need the precise rule.
+            ex = ends[:, 0, None] - self.centres[None, :, 0]
+            ey = ends[:, 1, None] - self.centres[None, :, 1]
+            maybe = np.count_nonzero((t <= 1.0) & (ex * ex + ey * ey < self.padded_sq[None, :]), axis=1).nonzero()[0]
+            if maybe.size == 0:
+                return np.where(first <= 1.0, first, 1.0)
+            blocking = np.where(first <= 1.0, first, np.inf)
+            blocking[maybe] = np.inf
+            rows, disks = np.nonzero(t[maybe] <= 1.0)
+            self._record_hits(starts, delta, maybe[rows], disks, t[maybe][rows, disks], first, blocking)
         else:
             cells = np.hypot(delta[:, 0], delta[:, 1]) / self._grid.cell
             covered = np.zeros(count)

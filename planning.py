@@ -24,7 +24,7 @@ import numpy as np
 import numpy.random  # noqa: F401  (numpy imports it lazily: pay that at import, not in plan())
 
 from edge import EdgeStraight
-from geometry import get_euclidean_distance, segment_offset_distance_sq
+from geometry import get_euclidean_distance
 from graph import Tree
 from obstacle import DiskObstacleSet
 from rrt_engine import extend_batch, extend_one_by_one
@@ -730,22 +730,7 @@ class _Grower:
         ``attach`` is the vertex id where the nearest point is a vertex (an edge's end
         within ``tol``), else -1 and the point lies at parameter ``t`` of edge ``slot``.
         """
-        tree, tol = self.tree, self.tol
-        count = len(targets)
-        if tree.num_edges() == 0:
-            points = np.repeat(tree.vertices[:1], count, axis=0)
-            offset = targets - points
-            return points, np.zeros(count, dtype=np.int64), np.full(count, -1, dtype=np.int64), np.zeros(count), offset[:, 0] ** 2 + offset[:, 1] ** 2
-        slot, t_edge, dist_sq = tree.nearest_edges(targets)
-        origin = tree.edge_origins[slot]
-        step = tree.edge_destinations[slot] - origin
-        length = np.hypot(step[:, 0], step[:, 1])
-        at_origin = t_edge * length <= tol
-        at_end = ~at_origin & ((1.0 - t_edge) * length <= tol)
-        # The vertex ids of an edge's ends, read as rrt_engine does (slots hold parent -> child).
-        attach = np.where(at_origin, tree._eu[slot], np.where(at_end, tree._ev[slot], -1))
-        t_edge = np.where(at_origin, 0.0, np.where(at_end, 1.0, t_edge))
-        return origin + t_edge[:, None] * step, attach, slot, t_edge, dist_sq
+        return self.tree.nearest_points(targets, self.tol)
 
     def _extendable(self, points: np.ndarray, attach: np.ndarray, slot: np.ndarray, dist_sq: np.ndarray) -> np.ndarray:
         """Rows of the targets to extend toward: not on the swath and inside the dynamic domain.

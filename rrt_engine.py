@@ -65,24 +65,13 @@ def extend_batch(tree: Tree, alpha: np.ndarray, to_goal: np.ndarray, collision_c
     """
     count = len(alpha)
     # ---- 1. against T0
-    if tree.num_edges() == 0:
-        base_start = np.repeat(tree.vertices[:1], count, axis=0)
-        attach = np.zeros(count, dtype=np.int64)
-        slot = np.full(count, -1, dtype=np.int64)
-        t = np.zeros(count)
-        edge_len = np.zeros(count)
-        offset = alpha - base_start
-        base_sq = np.einsum("ij,ij->i", offset, offset)
+    # Nearest points within tol of an edge's end use that end's vertex.
+    base_start, attach, slot, t, base_sq = tree.nearest_points(alpha, tol)
+    if tree.num_edges():
+        step = tree.edge_destinations[slot] - tree.edge_origins[slot]
+        edge_len = np.hypot(step[:, 0], step[:, 1])
     else:
-        slot, t, base_sq = tree.nearest_edges(alpha)
-        origin = tree.edge_origins[slot]
-        direction = tree.edge_destinations[slot] - origin
-        edge_len = np.hypot(direction[:, 0], direction[:, 1])
-        # Nearest points within tol of an edge's end use that end's vertex.
-        at_origin = t * edge_len <= tol
-        at_end = ~at_origin & ((1.0 - t) * edge_len <= tol)
-        attach = np.where(at_origin, tree._eu[slot], np.where(at_end, tree._ev[slot], -1))
-        base_start = origin + np.where(at_origin, 0.0, np.where(at_end, 1.0, t))[:, None] * direction
+        edge_len = np.zeros(count)  # everyone's nearest point is the root
     stop = collision_checker.stopping_parameters(base_start, alpha)
     end, adds, reached = _outcomes(base_start, alpha, stop, np.sqrt(base_sq), to_goal, tol)
     hits = (adds & to_goal & reached).nonzero()[0]
@@ -246,7 +235,7 @@ def extend_one_by_one(tree: Tree, alpha: np.ndarray, to_goal: np.ndarray, collis
         else:
             slot, t, dist_sq = tree.nearest_edge(qx, qy)
             distance = math.sqrt(dist_sq)
-            u, v = int(tree._eu[slot]), int(tree._ev[slot])
+            u, v = tree.edge_vertices(slot)
             ax, ay = float(xy[u, 0]), float(xy[u, 1])
             dx, dy = float(xy[v, 0]) - ax, float(xy[v, 1]) - ay
             length = math.hypot(dx, dy)
