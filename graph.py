@@ -403,22 +403,25 @@ class Graph:
         """
         self._check_vertex(root)
         self._check_vertex(goal)
-        goal_xy = self._xy[goal]
-        xy = self._xy
+        # Plain floats: indexing numpy arrays element by element costs more than the search.
+        xs = self._xy[: self._n, 0].tolist()
+        ys = self._xy[: self._n, 1].tolist()
+        gx, gy = xs[goal], ys[goal]
+        hypot = math.hypot
 
         def heuristic(vid: int) -> float:
-            return math.hypot(xy[vid, 0] - goal_xy[0], xy[vid, 1] - goal_xy[1])
+            return hypot(xs[vid] - gx, ys[vid] - gy)
 
         queue = frontiers.get_frontier(frontier, heuristic)
         queue.insert(root, None, 0.0)
+        adjacency, costs, insert, pop = self._adj, queue.costs, queue.insert, queue.pop
         while not queue.is_empty():
-            vid = queue.pop()
+            vid = pop()
             if vid == goal:
                 return queue.get_path(goal)
-            base = queue.costs[vid]
-            for nbr in self._adj[vid]:
-                step = math.hypot(xy[nbr, 0] - xy[vid, 0], xy[nbr, 1] - xy[vid, 1])
-                queue.insert(nbr, vid, base + step)
+            base, x, y = costs[vid], xs[vid], ys[vid]
+            for nbr in adjacency[vid]:
+                insert(nbr, vid, base + hypot(xs[nbr] - x, ys[nbr] - y))
         return []
 
     def get_path(self, root: int, goal: int) -> list[tuple[float, float]]:

@@ -120,6 +120,9 @@ class QueueDFS(QueueBFS):
         return self._items.pop()
 
 
+_INFINITY = float("inf")
+
+
 class QueueAstar(Frontier):
     """A*: pops the element with the smallest cost + heuristic.
 
@@ -142,11 +145,12 @@ class QueueAstar(Frontier):
         self._closed: set = set()
 
     def insert(self, x: Hashable, parent: Hashable | None, cost: float = 0.0) -> bool:
-        if cost >= self.costs.get(x, float("inf")):
+        costs = self.costs
+        if cost >= costs.get(x, _INFINITY):
             return False
         self._closed.discard(x)  # a cheaper way to a popped element: expand it again
         self.parents[x] = parent
-        self.costs[x] = cost
+        costs[x] = cost
         heapq.heappush(self._heap, (cost + self.heuristic(x), next(self._counter), cost, x))
         return True
 
