@@ -382,6 +382,7 @@ def rrt(
     goal = None
     iterations = 0
     batch = _BATCH_MIN
+    growth = 1.0  # vertices added per sample lately
     while True:
         reason = termination.reason(iterations)
         if reason is not None:
@@ -391,10 +392,14 @@ def rrt(
         coins, points = sampler.draw(batch)
         to_goal = coins < pG
         alpha = np.where(to_goal[:, None], goal_xy, points)
-        # One sample at a time while the tree is small: nearly every motion then moves the
-        # nearest points of the samples after it, which a batch would have to redo.
-        extend = extend_one_by_one if tree.num_edges() < _SEQUENTIAL_BELOW else extend_batch
-        done, goal = extend(tree, alpha, to_goal, collision_checker, tol)
+        # One sample at a time while the tree is small and most samples add to it: nearly
+        # every motion then moves the nearest points of the samples after it, which a
+        # batch would have to redo. (A small tree whose samples are blocked, as in a
+        # pocket, is batched: its samples do not depend on each other.)
+        sequential = tree.num_edges() < _SEQUENTIAL_BELOW and growth >= 0.5
+        before = tree.num_vertices()
+        done, goal = (extend_one_by_one if sequential else extend_batch)(tree, alpha, to_goal, collision_checker, tol)
+        growth = (tree.num_vertices() - before) / max(done, 1)
         iterations += done
         sampler.unread(batch - done)  # samples the batch did not use come again next time
         if goal is not None:
