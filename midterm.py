@@ -207,36 +207,19 @@ class CircularMobileRobotPathPlanning:
         start = self._configuration(qI, "qI")
         goal = self._configuration(qG, "qG")
         rng = np.random.default_rng(self.seed)
+        # The problem and the strategy objects, as every planner of planning.py takes them.
+        problem = (self.cspace, start, goal, self.edge_creator, self.distance_computator, self.collision_checker)
+        limits = dict(numIt=self.max_iterations, time_limit=self.time_limit)
         if self.algorithm == "rrt":
-            G, path, result = self._plan_rrt(start, goal, rng)
+            tree, root, goal_vertex, result = rrt(*problem, pG=self.pr, tol=self.tol, rng=rng, **limits)
+            G, path = tree, (tree.get_path(root, goal_vertex) if goal_vertex is not None else [])
         elif self.algorithm == "rrt_connect":
-            G, path, result = rrt_connect(
-                self.cspace,
-                start,
-                goal,
-                self.edge_creator,
-                self.distance_computator,
-                self.collision_checker,
-                numIt=self.max_iterations,
-                tol=self.tol,
-                rng=rng,
-                time_limit=self.time_limit,
-            )
+            G, path, result = rrt_connect(*problem, tol=self.tol, rng=rng, **limits)
         else:
             if self.roadmap is None:
                 # Built once per planner (world and seed fixed), then reused by every query.
                 self.roadmap = ProbabilisticRoadmap(self.cspace, self.collision_checker, rng=np.random.default_rng(self.seed), edge_creator=self.edge_creator)
-            G, path, result = prm(
-                self.cspace,
-                start,
-                goal,
-                self.edge_creator,
-                self.distance_computator,
-                self.collision_checker,
-                numIt=self.max_iterations,
-                time_limit=self.time_limit,
-                roadmap=self.roadmap,
-            )
+            G, path, result = prm(*problem, roadmap=self.roadmap, **limits)
         if self.shortcut and len(path) >= 2:
             # The plan's own generator (after planning) draws the shortcut pairs.
             began = time.perf_counter()
@@ -248,21 +231,3 @@ class CircularMobileRobotPathPlanning:
             result.details.update(length_before_shortcut=before, length_after_shortcut=result.path_length, shortcut_seconds=spent)
         self.last_result = result
         return G, path
-
-    def _plan_rrt(self, start: tuple[float, ...], goal: tuple[float, ...], rng: np.random.Generator) -> tuple[Graph, list[tuple[float, float]], PlannerResult]:
-        """The single-tree RRT: (tree, path, result)."""
-        tree, root, goal_vertex, result = rrt(
-            self.cspace,
-            start,
-            goal,
-            self.edge_creator,
-            self.distance_computator,
-            self.collision_checker,
-            pG=self.pr,
-            numIt=self.max_iterations,
-            tol=self.tol,
-            rng=rng,
-            time_limit=self.time_limit,
-        )
-        path = tree.get_path(root, goal_vertex) if goal_vertex is not None else []
-        return tree, path, result
