@@ -352,6 +352,10 @@ def rrt(
     configuration q_s given by the collision checker (alpha itself if the segment is
     free). Planning ends when qG joins the tree or the termination condition fires.
 
+    The iterations run in batches (:mod:`rrt_engine`) with the one-at-a-time result up
+    to rounding; the termination condition is asked between batches (of at most 256
+    samples), so an iteration limit is met exactly and a time limit within one batch.
+
     Args:
         cspace: ``((xmin, xmax), (ymin, ymax))`` to sample from.
         qI, qG: start and goal positions (extra entries such as a heading are ignored).

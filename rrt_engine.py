@@ -94,7 +94,6 @@ def extend_batch(tree: Tree, alpha: np.ndarray, to_goal: np.ndarray, collision_c
     first_open = 0
     while True:
         block = slice(first_open, count)
-        width = count - first_open
         nearest = np.argmin(motion_sq[:, block], axis=0)
         nearest_sq = motion_sq[nearest, np.arange(first_open, count)]
         use_motion = nearest_sq < base_sq[block]
@@ -116,8 +115,6 @@ def extend_batch(tree: Tree, alpha: np.ndarray, to_goal: np.ndarray, collision_c
         end[idx], adds[idx], reached[idx] = _outcomes(start[idx], alpha[idx], stop_idx, distance, to_goal[idx], tol)
         _set_rows(motion_sq, alpha, start, end, adds, idx)
         first_open = int(idx[0]) + 1
-        if width == 0:
-            break
 
     goal_hits = (adds & to_goal & reached).nonzero()[0]
     done = int(goal_hits[0]) + 1 if goal_hits.size else count
