@@ -319,14 +319,7 @@ class DiskObstacleSet:
         first = np.full(count, np.inf)  # earliest entry seen, excused or not
         blocking = np.full(count, np.inf)  # earliest entry that is not excused
         if self._grid is None:
-            # Every (segment, disk) pair at once: segments along axis 0, disks along axis 1.
-            t = entering_parameter(
-                starts[:, 0, None] - self.centres[None, :, 0],
-                starts[:, 1, None] - self.centres[None, :, 1],
-                delta[:, 0, None],
-                delta[:, 1, None],
-                self.padded_sq[None, :],
-            )
+            t = self.entering_matrix(starts, ends)
             first = t[np.arange(count), t.argmin(axis=1)]
             # A motion ending inside a padded disk it enters may be excused (see
             # _record_hits); only rows where that can happen need the precise rule.
@@ -354,6 +347,21 @@ class DiskObstacleSet:
                 pending = pending[(blocking[pending] > reach) & (reach < 1.0)]
                 chunk *= 4.0
         return np.where(blocking <= 1.0, first, 1.0)
+
+    def entering_matrix(self, starts: np.ndarray, ends: np.ndarray) -> np.ndarray:
+        """Where each motion starts[i] -> ends[i] enters each padded disk: (K, n) parameters.
+
+        Every (segment, disk) pair at once (segments along axis 0, disks along axis 1),
+        ``inf`` where a disk is not entered; see :func:`geometry.entering_parameter`.
+        """
+        delta = ends - starts
+        return entering_parameter(
+            starts[:, 0, None] - self.centres[None, :, 0],
+            starts[:, 1, None] - self.centres[None, :, 1],
+            delta[:, 0, None],
+            delta[:, 1, None],
+            self.padded_sq[None, :],
+        )
 
     def _record_entries(self, starts, delta, seg, disk, first, blocking) -> None:
         """Lower ``first``/``blocking`` of segments ``seg`` with their entries into ``disk``."""

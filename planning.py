@@ -431,7 +431,6 @@ _SEQUENTIAL_BELOW = 32
 # collision checker's exact stopping parameter or segment test.
 
 # Imported here, with the planners that need them, to keep this section self-contained.
-from geometry import entering_parameter  # noqa: E402
 from graph import GraphCC, TreePair  # noqa: E402
 
 __all__ += ["rrt_connect", "ProbabilisticRoadmap", "prm", "shortcut_path"]
@@ -645,7 +644,6 @@ class _Grower:
             # Slides end one clearance outside the padded disk they go round (at least rounding's worth).
             scale = max(abs(self.xmax), abs(self.ymax), float(np.max(np.abs(obstacles.centres))))
             self.margin = max(obstacles.padding, 1e-12 * scale)
-            self.padded_sq = obstacles.padded_radii**2
         self.boundary: set[tuple[float, float]] = set()
 
     # ----------------------------------------------------------------- a round
@@ -894,15 +892,7 @@ class _Grower:
     def _guess_stops(self, starts: np.ndarray, ends: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """A guess of the checker's stopping parameters: the first entry into a padded disk
         (1.0 if none), and that disk's index. Only a guess, which the checker confirms or not."""
-        obstacles = self.obstacles
-        delta = ends - starts
-        t = entering_parameter(
-            starts[:, 0, None] - obstacles.centres[None, :, 0],
-            starts[:, 1, None] - obstacles.centres[None, :, 1],
-            delta[:, 0, None],
-            delta[:, 1, None],
-            self.padded_sq[None, :],
-        )
+        t = self.obstacles.entering_matrix(starts, ends)
         disk = t.argmin(axis=1)
         first = t[np.arange(len(t)), disk]
         return np.where(first <= 1.0, first, 1.0), disk

@@ -47,28 +47,25 @@ def _pop_order(frontier, adjacency, start):
     return order
 
 
-def _own_bfs_order(adjacency, start):
+def _own_order(adjacency, start, last_in_first_out):
+    """The order a plain queue (FIFO) or stack (LIFO) search visits the graph in."""
     seen, order, todo = {start}, [], deque([start])
     while todo:
-        x = todo.popleft()
+        x = todo.pop() if last_in_first_out else todo.popleft()
         order.append(x)
         for y in adjacency[x]:
             if y not in seen:
                 seen.add(y)
                 todo.append(y)
     return order
+
+
+def _own_bfs_order(adjacency, start):
+    return _own_order(adjacency, start, last_in_first_out=False)
 
 
 def _own_stack_order(adjacency, start):
-    seen, order, todo = {start}, [], [start]
-    while todo:
-        x = todo.pop()
-        order.append(x)
-        for y in adjacency[x]:
-            if y not in seen:
-                seen.add(y)
-                todo.append(y)
-    return order
+    return _own_order(adjacency, start, last_in_first_out=True)
 
 
 def _dijkstra(adjacency, weights, start):
