@@ -10,6 +10,8 @@ dimensionless, 0 at a segment's origin and 1 at its destination.
 
 from __future__ import annotations
 
+from fractions import Fraction
+
 import numpy as np
 from numpy.typing import ArrayLike
 
@@ -30,6 +32,8 @@ __all__ = [
     "grid_cells_on_segment",
     "grid_cells_on_segments",
     "grid_index",
+    "within_reach",
+    "exact_sum_sign",
 ]
 
 
@@ -272,3 +276,87 @@ def grid_cells_on_segment(
     """Ids ``iy * nx + ix`` of every grid cell that segment a-b passes through (unique,
     sorted, a superset); see :func:`grid_cells_on_segments` for the grid."""
     return grid_cells_on_segments(np.asarray(a, dtype=float)[None, :2], np.asarray(b, dtype=float)[None, :2], origin, cell, shape)[1]
+
+
+# --------------------------------------------------------------------- exact predicates
+# A float is a rational number. The predicates below decide for those rationals, exactly:
+# floats first, with a bound on their rounding error; only the few cases inside the bound
+# (tangencies, overflow) are decided again in Fraction arithmetic.
+
+#: relative bound on the rounding error of the float filters below (about 90 ulps; their
+#: longest chain of roundings is under 10)
+_FILTER_RELATIVE = 1e-14
+#: absolute part of the bound: below it, squares may have lost digits to underflow
+_FILTER_ABSOLUTE = 1e-300
+
+
+def within_reach(p: ArrayLike, q: ArrayLike, reach_terms: ArrayLike) -> np.ndarray:
+    """Whether |p - q| <= reach, decided exactly, where reach is the exact sum of terms.
+
+    Used for "these C-space disks touch": ``reach_terms`` = (r_i, r_j, r, r) decides
+    |c_i - c_j| <= r_i + r_j + 2r with no rounding, so tangency (equality) counts as
+    touching however the floats fall.
+
+    Args:
+        p, q: points, shape (m, 2) (or (2,)).
+        reach_terms: shape (m, k) (or (k,)): the terms whose exact sum is the reach;
+            a negative reach is never reached.
+
+    Returns:
+        bool array of shape (m,) (a 0-d array for single points).
+    """
+    p = np.asarray(p, dtype=float)
+    q = np.asarray(q, dtype=float)
+    terms = np.asarray(reach_terms, dtype=float)
+    with np.errstate(over="ignore", invalid="ignore", under="ignore"):
+        dx = p[..., 0] - q[..., 0]
+        dy = p[..., 1] - q[..., 1]
+        reach = terms.sum(axis=-1)
+        d2 = dx * dx + dy * dy
+        s2 = reach * reach
+        gap = d2 - s2
+        bound = _FILTER_RELATIVE * (d2 + s2) + _FILTER_ABSOLUTE
+        result = (gap < 0.0) & (reach > 0.0)
+        # nan (overflow) fails the comparison and lands here, as do near-ties and reach ~ 0.
+        unsure = ~((np.abs(gap) > bound) & (np.abs(reach) > _FILTER_RELATIVE * np.abs(terms).sum(axis=-1)))
+    if unsure.any():
+        flat_p, flat_q = p.reshape(-1, 2), q.reshape(-1, 2)
+        flat_terms = np.broadcast_to(terms, unsure.shape + terms.shape[-1:]).reshape(-1, terms.shape[-1])
+        flat = result.reshape(-1).copy()
+        for i in np.flatnonzero(unsure.reshape(-1)):
+            j = i if len(flat_p) > 1 else 0
+            k = i if len(flat_q) > 1 else 0
+            exact_reach = sum(map(Fraction, flat_terms[i].tolist()), Fraction(0))
+            ex = Fraction(float(flat_p[j, 0])) - Fraction(float(flat_q[k, 0]))
+            ey = Fraction(float(flat_p[j, 1])) - Fraction(float(flat_q[k, 1]))
+            flat[i] = exact_reach >= 0 and ex * ex + ey * ey <= exact_reach * exact_reach
+        result = flat.reshape(result.shape)
+    return result
+
+
+def exact_sum_sign(terms: ArrayLike) -> np.ndarray:
+    """The sign (-1, 0 or +1) of the exact sum of each row of float ``terms``.
+
+    Used for "this C-space disk reaches the wall": x_o - r_o - 2r <= 0 is
+    ``exact_sum_sign([x_o, -r_o, -r, -r]) <= 0``, with equality decided exactly.
+
+    Args:
+        terms: shape (m, k) (or (k,)), finite floats.
+
+    Returns:
+        int array of shape (m,) (0-d for one row).
+    """
+    terms = np.asarray(terms, dtype=float)
+    with np.errstate(over="ignore", invalid="ignore"):
+        total = terms.sum(axis=-1)
+        bound = _FILTER_RELATIVE * np.abs(terms).sum(axis=-1) + _FILTER_ABSOLUTE
+        sign = np.sign(total).astype(np.int64)
+        unsure = ~(np.abs(total) > bound)
+    if unsure.any():
+        rows = terms.reshape(-1, terms.shape[-1])
+        flat = sign.reshape(-1).copy()
+        for i in np.flatnonzero(unsure.reshape(-1)):
+            exact = sum(map(Fraction, rows[i].tolist()), Fraction(0))
+            flat[i] = (exact > 0) - (exact < 0)
+        sign = flat.reshape(sign.shape)
+    return sign

@@ -317,6 +317,10 @@ class PlannerResult:
         path_length: length of the returned path (0.0 if none).
         algorithm: the planner's name.
         details: anything planner-specific (e.g. shortcut lengths).
+        certificate: when no path exists, the proof (a :class:`barrier.BarrierCertificate`:
+            a closed chain of touching C-space obstacles between qI and qG); else None.
+        optimal_length: the length of the shortest path (the infimum over free paths),
+            where the planner knows it (``algorithm="shortest"``); else None.
     """
 
     solved: bool
@@ -327,6 +331,8 @@ class PlannerResult:
     path_length: float = 0.0
     algorithm: str = "rrt"
     details: dict = field(default_factory=dict)
+    certificate: Any = None
+    optimal_length: float | None = None
 
 
 # ---------------------------------------------------------------------------- planners
