@@ -473,6 +473,17 @@ class Tree(Graph):
         self._check_vertex(vid)
         return int(self._parent[vid])
 
+    @property
+    def parents(self) -> np.ndarray:
+        """(n,) int64 array: every vertex's parent id, -1 for a root (a view: do not modify)."""
+        return self._parent[: self._n]
+
+    @property
+    def child_slots(self) -> np.ndarray:
+        """(n,) int64 array: the edge slot from each vertex's parent to it, -1 for a root
+        (a view: do not modify)."""
+        return self._child_slot[: self._n]
+
     def _slot(self, u: int, v: int) -> int:
         if 0 <= v < self._n and self._parent[v] == u:
             return int(self._child_slot[v])

@@ -206,11 +206,11 @@ def _insert(tree: Tree, done, source, snapped, tau, attach, slot, t, start, end,
         s = np.maximum(src, 0)
         # Attach to a vertex (T0's, or a motion's start or end), or split an edge.
         vertex = np.where(from_t0, attach[these], np.where(snapped[these] == 1, origin[s], np.where(snapped[these] == 2, child[s], -1)))
-        split_slot = np.where(from_t0, slot[these], tree._child_slot[np.maximum(child[s], 0)])
+        split_slot = np.where(from_t0, slot[these], tree.child_slots[np.maximum(child[s], 0)])
         split_t = np.where(from_t0, t[these], tau[these])
         ids = tree.add_children(vertex, split_slot, split_t, start[these], end[these])
         child[these] = ids
-        origin[these] = tree._parent[ids]
+        origin[these] = tree.parents[ids]
     return child
 
 
@@ -223,9 +223,9 @@ def extend_one_by_one(tree: Tree, alpha: np.ndarray, to_goal: np.ndarray, collis
     """
     for k in range(len(alpha)):
         qx, qy = float(alpha[k, 0]), float(alpha[k, 1])
-        xy = tree._xy  # re-read: the arrays are replaced when they grow
+        xy = tree.vertices  # re-read: the arrays are replaced when they grow
         split = None
-        if tree._m == 0:
+        if tree.num_edges() == 0:
             vertex = 0
             px, py = float(xy[0, 0]), float(xy[0, 1])
             distance = math.hypot(qx - px, qy - py)
