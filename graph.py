@@ -748,7 +748,7 @@ def _grown(array: np.ndarray, fill: float | int | None = None) -> np.ndarray:
 
 # ------------------------------------------------------------------- two trees
 class TreePair:
-    """The two trees of a bidirectional planner (``planning.rrt_connect``), drawn and counted as one.
+    """The two trees of a bidirectional planner (``rrt_connect.rrt_connect``), drawn and counted as one.
 
     Args:
         start_tree: the tree rooted at q_I (root id ``start_root``).
