@@ -27,18 +27,10 @@ import numpy.random  # noqa: F401  (numpy imports it lazily: pay that at import,
 from graph import Graph, TreePair
 from motion_plan import apply_motions, format_motions, motion_parameterisation, motions_from_path
 from obstacle import parse_circular_obstacles
-from planning import (
-    DiskCollisionChecker,
-    EuclideanDistanceComputator,
-    PlannerResult,
-    ProbabilisticRoadmap,
-    StraightEdgeCreator,
-    path_length,
-    prm,
-    rrt,
-    rrt_connect,
-    shortcut_path,
-)
+from planning import DiskCollisionChecker, EuclideanDistanceComputator, PlannerResult, StraightEdgeCreator, path_length, rrt
+from prm import ProbabilisticRoadmap, prm
+from rrt_connect import rrt_connect
+from shortcut import shortcut_path
 from validation import finite_number, real_number, workspace
 
 __all__ = [
