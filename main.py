@@ -4,7 +4,7 @@
     python main.py --save out.png           # ... saved instead
     python main.py --world examples/forest.json --seed 3 --pr 0.05
     python main.py --world examples/narrow_gap.json --algorithm rrt_connect --shortcut
-    python main.py --two-robots --animate swap.gif   # two robots on a grid (multirobot.py)
+    python main.py --two-robots --animate swap.gif   # two robots on a grid (multirobot.py, draw_two_robots.py)
     python main.py --world examples/bug_trap.json --animate run.gif   # tree growing, then the robot
 
 Without a display the figure is saved (default ``rrt_plan.png``) and the file named.
@@ -36,7 +36,7 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--save", metavar="FILE.png", help="save the figure there instead of showing it")
     parser.add_argument("--two-robots", action="store_true", help="plan the two-robot grid example instead (see README)")
     parser.add_argument("--animate", metavar="FILE.gif", help="also write an animation (with --two-robots: of the two robots)")
-    from multirobot import add_cli_arguments
+    from draw_two_robots import add_cli_arguments
 
     add_cli_arguments(parser)
     return parser
@@ -87,7 +87,7 @@ def plan_world(world: World, args: argparse.Namespace):
 def main(argv: Sequence[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     if args.two_robots:
-        from multirobot import run_demo
+        from draw_two_robots import run_demo
 
         return run_demo(args, show=args.save is None and _has_display())
     try:
