@@ -6,6 +6,11 @@ planner asks every iteration (nearest vertex, nearest point of the swath) are on
 vectorised pass, or a grid lookup (:mod:`swath_index`) when the graph is large.
 ``Edge`` objects are built only on request (:meth:`Graph.get_edge`), for users and for
 drawing.
+
+The module is a little over 800 lines on purpose: the four graph classes (``Graph``,
+``Tree``, ``GraphCC``, ``TreePair``) share one array layout and its growth rules, which
+one file keeps in one place; the nearest-edge index, a job of its own, is in
+:mod:`swath_index`.
 """
 
 from __future__ import annotations
