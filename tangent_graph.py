@@ -164,6 +164,75 @@ def _in_intervals(angles: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndar
     return (_mod2pi(angles[:, None] - lo[None, :]) <= (hi - lo)[None, :]).any(axis=1)
 
 
+class _AngleUnion:
+    """A union of closed angle intervals [lo, hi] (mod 2 pi), for membership tests.
+
+    Sorted starts (each interval also shifted down by 2 pi, for wrap-around) and the running
+    maximum of their ends: an angle a in [0, 2 pi) is inside iff the last start <= a has a
+    running end >= a.
+    """
+
+    def __init__(self, lo: np.ndarray, hi: np.ndarray):
+        width = hi - lo
+        ok = width >= 0.0
+        self.full = bool(width.size and width.max() >= TWO_PI)
+        self.covers = self.full or _covers(lo, hi)
+        l0 = _mod2pi(lo[ok])
+        starts = np.concatenate((l0, l0 - TWO_PI))
+        ends = np.concatenate((l0 + width[ok], l0 + width[ok] - TWO_PI))
+        order = np.argsort(starts)
+        self.starts = starts[order]
+        self.run = np.maximum.accumulate(ends[order]) if len(order) else ends
+
+    def contains(self, angles: np.ndarray) -> np.ndarray:
+        if self.full:
+            return np.ones(len(angles), dtype=bool)
+        if self.starts.size == 0:
+            return np.zeros(len(angles), dtype=bool)
+        a = _mod2pi(angles)
+        k = np.searchsorted(self.starts, a, side="right") - 1
+        return (k >= 0) & (self.run[np.maximum(k, 0)] >= a)
+
+
+def _staged_unions(order: np.ndarray, F: np.ndarray, count_all: int, intervals) -> tuple[list[float], list[list[_AngleUnion]]]:
+    """Hidden sets of the disks nearest by far reach F, in stages of growing size.
+
+    Stage s takes the first 16 * 4^s disks of ``order`` (F ascending); D_s is the largest F
+    among them; ``intervals(hiders, D)`` gives, per ray family, the (lo, hi) arrays those
+    disks (and the walls, at distance D) hide. Stops at the first stage whose unions cover
+    every family, or when all ``count_all`` disks are in (D = inf). Returns (D per stage,
+    unions per stage); a target wholly beyond D_s (N > D_s) in a direction of stage s's
+    union is blocked, and beyond the last D (when finite) everything is.
+    """
+    Ds: list[float] = []
+    unions: list[list[_AngleUnion]] = []
+    count = min(FIRST_HIDERS, count_all)
+    while count_all > 0:
+        hiders = order[:count]
+        D = float(F[hiders[-1]])
+        families = [_AngleUnion(lo, hi) for lo, hi in intervals(hiders, D)]
+        Ds.append(D)
+        unions.append(families)
+        if all(u.covers for u in families) or count >= count_all:
+            break
+        count = min(count_all, count * HIDER_GROWTH)
+    return Ds, unions
+
+
+def _staged_hidden(angles: np.ndarray, near: np.ndarray, family: np.ndarray, Ds: list[float], unions: list[list[_AngleUnion]]) -> np.ndarray:
+    """(K,) bool: candidate rays hidden by the last stage wholly nearer than their target."""
+    hidden = np.zeros(len(angles), dtype=bool)
+    if not Ds:
+        return hidden
+    stage = np.searchsorted(np.array(Ds), near, side="left") - 1
+    for s in np.unique(stage[stage >= 0]).tolist():
+        for f, union in enumerate(unions[s]):
+            rows = np.flatnonzero((stage == s) & (family == f))
+            if rows.size:
+                hidden[rows] = union.contains(angles[rows])
+    return hidden
+
+
 class TangentGraph:
     """The lazily built tangent graph of one world and one query (see the module docs).
 
@@ -312,18 +381,15 @@ class TangentGraph:
         dx, dy, d, N, F, order = self._hider_order(qx, qy, 0.0, -1)
         beta = np.arctan2(dy, dx)
         half = np.arcsin(np.clip(self.R / np.maximum(d, 1e-300), 0.0, 1.0))
-        count = self.n if self.n <= FIRST_HIDERS else FIRST_HIDERS
-        while True:
-            hiders = order[:count]
-            D = math.inf if count >= self.n else float(F[hiders[-1]])
-            if D == math.inf:
-                break
-            lo = list(beta[hiders] - half[hiders] + HIDE_MARGIN)
-            hi = list(beta[hiders] + half[hiders] - HIDE_MARGIN)
+
+        def intervals(hiders, D):
             wl, wh = self._wall_exit_intervals(qx, qy, D, 0.0)
-            if _covers(np.array(lo + wl), np.array(hi + wh)):
-                break
-            count = min(self.n, count * HIDER_GROWTH)
+            lo = np.concatenate((beta[hiders] - half[hiders] + HIDE_MARGIN, wl))
+            hi = np.concatenate((beta[hiders] + half[hiders] - HIDE_MARGIN, wh))
+            return [(lo, hi)]
+
+        Ds, unions = _staged_unions(order, F, self.n, intervals)
+        D = Ds[-1] if Ds and unions[-1][0].covers else math.inf
         targets = np.flatnonzero(N <= D)
         if targets.size == 0:
             return
@@ -335,24 +401,8 @@ class TangentGraph:
         tx = self.cx[j] + self.R[j] * np.cos(ang)
         ty = self.cy[j] + self.R[j] * np.sin(ang)
         ray = np.arctan2(ty - qy, tx - qx)
-        hidden = self._hidden(ray, N[j], beta[hiders] - half[hiders] + HIDE_MARGIN, beta[hiders] + half[hiders] - HIDE_MARGIN, F[hiders], hiders, j)
-        keep = ~hidden
+        keep = ~_staged_hidden(ray, N[j], np.zeros(len(j), dtype=np.int64), Ds, unions)
         self._test_and_add_point_segments(qx, qy, tx[keep], ty[keep], j[keep], ang[keep])
-
-    @staticmethod
-    def _hidden(angles, target_near, lo, hi, hider_far, hiders, targets) -> np.ndarray:
-        """Candidates whose ray direction lies in a hider's interval, the hider wholly nearer."""
-        out = np.zeros(len(angles), dtype=bool)
-        if lo.size == 0:
-            return out
-        width = hi - lo
-        rows = max(1, DENSE_LIMIT // max(1, lo.size))
-        for s in range(0, len(angles), rows):
-            a = angles[s : s + rows]
-            inside = _mod2pi(a[:, None] - lo[None, :]) <= width[None, :]
-            nearer = hider_far[None, :] < target_near[s : s + rows, None]
-            out[s : s + rows] = (inside & nearer).any(axis=1)
-        return out
 
     def _free_segments(self, ax, ay, bx, by, own_a, own_b) -> np.ndarray:
         """(K,) bool: segment a-b is free of every disk but its own (-1: none), ends in B."""
@@ -437,28 +487,19 @@ class TangentGraph:
         far_side = np.where(overlap, np.maximum(a_out, h), a_out)
         near_side = np.where(overlap, -h, a_in)
         others = self.n - 1
-        count = others if others <= FIRST_HIDERS else FIRST_HIDERS
-        D = math.inf
-        while others > 0:
-            hiders = order[:count]
-            D = math.inf if count >= others else float(F[hiders[-1]])
-            if D == math.inf:
-                break
+        lo_plus, hi_plus = beta - far_side + HIDE_MARGIN, beta - near_side - HIDE_MARGIN
+        lo_minus, hi_minus = beta + near_side + HIDE_MARGIN, beta + far_side - HIDE_MARGIN
+
+        def intervals(hiders, D):
             phi = math.atan2(math.sqrt(max(D * D - Ri * Ri, 0.0)), Ri)
-            covered = True
-            for sign in (1.0, -1.0):  # family +: alpha = beta - angle; family -: mirrored
-                lo = beta[hiders] - sign * far_side[hiders] if sign > 0 else beta[hiders] + near_side[hiders]
-                hi = beta[hiders] - near_side[hiders] if sign > 0 else beta[hiders] + far_side[hiders]
+            out = []
+            for sign, lo, hi in ((1.0, lo_plus, hi_plus), (-1.0, lo_minus, hi_minus)):
                 wl, wh = self._wall_exit_intervals(ci_x, ci_y, D, sign * phi)
-                lo_all = np.concatenate((lo + HIDE_MARGIN, wl, own_lo))
-                hi_all = np.concatenate((hi - HIDE_MARGIN, wh, own_hi))
-                if not _covers(lo_all, hi_all):
-                    covered = False
-                    break
-            if covered:
-                break
-            count = min(others, count * HIDER_GROWTH)
-        hiders = order[:count] if others > 0 else order[:0]
+                out.append((np.concatenate((lo[hiders], wl, own_lo)), np.concatenate((hi[hiders], wh, own_hi))))
+            return out
+
+        Ds, unions = _staged_unions(order, F, others, intervals)
+        D = Ds[-1] if Ds and all(u.covers for u in unions[-1]) else math.inf
         candidates = np.flatnonzero((N <= D) & ~self.opened)
         candidates = candidates[candidates != i]
         # Outer tangents of every candidate, inner ones of those apart from circle i (exact).
@@ -477,14 +518,8 @@ class TangentGraph:
         family = np.concatenate((np.ones(nc), -np.ones(nc), np.ones(ni), -np.ones(ni), [1.0, -1.0]))
         outer_kind = np.concatenate((np.ones(2 * nc, dtype=bool), np.zeros(2 * ni + 2, dtype=bool)))
         target_near = np.concatenate((N[candidates], N[candidates], N[inner], N[inner], [gd, gd]))
-        # hidden by a wholly nearer hider (per family)
-        hidden = np.zeros(len(j), dtype=bool)
-        if len(hiders):
-            for sign in (1.0, -1.0):
-                rows = np.flatnonzero(family == sign)
-                lo = (beta[hiders] - far_side[hiders] if sign > 0 else beta[hiders] + near_side[hiders]) + HIDE_MARGIN
-                hi = (beta[hiders] - near_side[hiders] if sign > 0 else beta[hiders] + far_side[hiders]) - HIDE_MARGIN
-                hidden[rows] = self._hidden(alpha[rows], target_near[rows], lo, hi, F[hiders], hiders, j[rows])
+        # hidden by the disks wholly nearer than the target (family 0: +, 1: -)
+        hidden = _staged_hidden(alpha, target_near, (family < 0).astype(np.int64), Ds, unions)
         keep = ~hidden & ~_in_intervals(alpha, own_lo, own_hi)
         if gd <= Ri:
             keep[-2:] = False
