@@ -241,6 +241,15 @@ class DiskObstacleSet:
         end = np.asarray(b, dtype=float)[None, :2]
         return self._grid.pairs(start, end)[1]
 
+    def near_segments(self, starts: np.ndarray, ends: np.ndarray) -> tuple[np.ndarray, np.ndarray] | None:
+        """(segment, disk) index pairs for the segments starts[i] -> ends[i] ((K, 2) each):
+        every disk that can come within padded distance of a segment is paired with it (a
+        superset; a pair may repeat). None when the set is too small for a grid (then every
+        disk is near every segment)."""
+        if self._grid is None:
+            return None
+        return self._grid.pairs(np.asarray(starts, dtype=float).reshape(-1, 2), np.asarray(ends, dtype=float).reshape(-1, 2))
+
     def segment_clearance_sq(self, a: Sequence[float], b: Sequence[float]) -> np.ndarray:
         """Squared distance from the closed segment a-b to each nearby centre, minus R^2.
 

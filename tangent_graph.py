@@ -39,6 +39,7 @@ import numpy as np
 
 from geometry import exact_sum_sign, within_reach
 from index_arrays import expand_ranges
+from obstacle import DiskObstacleSet
 
 __all__ = ["TangentGraph", "prepare_disks", "GRAZE", "PINCH_ANGLE"]
 
@@ -50,9 +51,12 @@ PINCH_ANGLE = 1e-9
 #: hidden intervals are shrunk by this much (radians) on each side before use (rounding)
 HIDE_MARGIN = 1e-9
 #: first number of disks taken as hiders when a circle is opened, and the growth factor
-FIRST_HIDERS, HIDER_GROWTH = 16, 4
+FIRST_HIDERS, HIDER_GROWTH = 8, 2
 #: largest (rows x columns) of one dense test; bigger tests are split into row chunks
 DENSE_LIMIT = 1 << 19
+#: up to this many disks, opening a circle tests every candidate (no hiding) and the
+#: geometry of all pairs is computed once
+SMALL_WORLD = 64
 
 
 def prepare_disks(obstacles: np.ndarray, r: float, xmax: float, ymax: float) -> dict[str, Any]:
@@ -77,9 +81,16 @@ def prepare_disks(obstacles: np.ndarray, r: float, xmax: float, ymax: float) -> 
     dropped = 0
     if len(a):
         # b inside a: |c_a - c_b| <= R_a - R_b = r_a - r_b, exactly (and the mirror case).
-        pa, pb = np.stack((cx[a], cy[a]), 1), np.stack((cx[b], cy[b]), 1)
-        b_in_a = within_reach(pa, pb, np.stack((ro[a], -ro[b]), 1))
-        a_in_b = within_reach(pa, pb, np.stack((ro[b], -ro[a]), 1))
+        # Only pairs that may nest (floats, with slack) go to the exact test.
+        dx, dy = cx[a] - cx[b], cy[a] - cy[b]
+        nest = np.flatnonzero(np.hypot(dx, dy) <= np.abs(R[a] - R[b]) + 1e-9 * (R[a] + R[b]))
+        b_in_a = np.zeros(len(a), dtype=bool)
+        a_in_b = np.zeros(len(a), dtype=bool)
+        if nest.size:
+            an, bn = a[nest], b[nest]
+            pa, pb = np.stack((cx[an], cy[an]), 1), np.stack((cx[bn], cy[bn]), 1)
+            b_in_a[nest] = within_reach(pa, pb, np.stack((ro[an], -ro[bn]), 1))
+            a_in_b[nest] = within_reach(pa, pb, np.stack((ro[bn], -ro[an]), 1))
         same = b_in_a & a_in_b  # equal disks: keep the first
         gone = np.zeros(len(R), dtype=bool)
         gone[b[b_in_a & ~(same & (a > b))]] = True
@@ -165,71 +176,86 @@ def _in_intervals(angles: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndar
 
 
 class _AngleUnion:
-    """A union of closed angle intervals [lo, hi] (mod 2 pi), for membership tests.
+    """Unions of closed angle intervals [lo, hi] (mod 2 pi), one per ray family, for
+    membership tests.
 
-    Sorted starts (each interval also shifted down by 2 pi, for wrap-around) and the running
-    maximum of their ends: an angle a in [0, 2 pi) is inside iff the last start <= a has a
-    running end >= a.
+    One sorted array for all families: family f's intervals are shifted by 4 pi f, each also
+    shifted down by 2 pi (for wrap-around), with the running maximum of their ends. An angle
+    a in [0, 2 pi) of family f is inside iff the last start <= a + 4 pi f has a running end
+    >= it (the families cannot mix: an interval narrower than 2 pi ends below the next one).
     """
 
-    def __init__(self, lo: np.ndarray, hi: np.ndarray):
+    def __init__(self, families: list[tuple[np.ndarray, np.ndarray]]):
+        self.count = len(families)
+        lo = np.concatenate([f[0] for f in families])
+        hi = np.concatenate([f[1] for f in families])
+        fam = np.repeat(np.arange(self.count), [len(f[0]) for f in families])
         width = hi - lo
-        ok = width >= 0.0
-        self.full = bool(width.size and width.max() >= TWO_PI)
-        self.covers = self.full or _covers(lo, hi)
-        l0 = _mod2pi(lo[ok])
+        full_rows = width >= TWO_PI
+        self.full = np.zeros(self.count, dtype=bool)
+        if full_rows.any():
+            self.full[np.unique(fam[full_rows])] = True
+        ok = (width >= 0.0) & ~full_rows
+        l0 = _mod2pi(lo[ok]) + 2.0 * TWO_PI * fam[ok]
+        w = width[ok]
         starts = np.concatenate((l0, l0 - TWO_PI))
-        ends = np.concatenate((l0 + width[ok], l0 + width[ok] - TWO_PI))
+        ends = np.concatenate((l0 + w, l0 + w - TWO_PI))
         order = np.argsort(starts)
         self.starts = starts[order]
         self.run = np.maximum.accumulate(ends[order]) if len(order) else ends
+        # Gaps of the union; family f is covered iff none meets [4 pi f, 4 pi f + 2 pi].
+        gap_lo = np.concatenate(([-np.inf], self.run))
+        gap_hi = np.concatenate((self.starts, [np.inf]))
+        real = gap_hi > gap_lo
+        gap_lo, gap_hi = gap_lo[real], gap_hi[real]
+        base = 2.0 * TWO_PI * np.arange(self.count)
+        open_gap = ((gap_lo[None, :] < (base + TWO_PI)[:, None]) & (gap_hi[None, :] > base[:, None])).any(axis=1)
+        self.covers = bool((self.full | ~open_gap).all())
 
-    def contains(self, angles: np.ndarray) -> np.ndarray:
-        if self.full:
-            return np.ones(len(angles), dtype=bool)
+    def contains(self, angles: np.ndarray, family: np.ndarray) -> np.ndarray:
+        """(K,) bool for angles (K,) of the given families (K,) ints."""
         if self.starts.size == 0:
-            return np.zeros(len(angles), dtype=bool)
-        a = _mod2pi(angles)
+            return self.full[family]
+        a = _mod2pi(angles) + 2.0 * TWO_PI * family
         k = np.searchsorted(self.starts, a, side="right") - 1
-        return (k >= 0) & (self.run[np.maximum(k, 0)] >= a)
+        return ((k >= 0) & (self.run[np.maximum(k, 0)] >= a)) | self.full[family]
 
 
-def _staged_unions(order: np.ndarray, F: np.ndarray, count_all: int, intervals) -> tuple[list[float], list[list[_AngleUnion]]]:
+def _staged_unions(order: np.ndarray, F: np.ndarray, count_all: int, intervals) -> tuple[list[float], list[_AngleUnion]]:
     """Hidden sets of the disks nearest by far reach F, in stages of growing size.
 
-    Stage s takes the first 16 * 4^s disks of ``order`` (F ascending); D_s is the largest F
-    among them; ``intervals(hiders, D)`` gives, per ray family, the (lo, hi) arrays those
-    disks (and the walls, at distance D) hide. Stops at the first stage whose unions cover
-    every family, or when all ``count_all`` disks are in (D = inf). Returns (D per stage,
-    unions per stage); a target wholly beyond D_s (N > D_s) in a direction of stage s's
-    union is blocked, and beyond the last D (when finite) everything is.
+    Stage s takes the first FIRST_HIDERS * HIDER_GROWTH^s disks of ``order`` (F ascending);
+    D_s is the largest F among them; ``intervals(hiders, D)`` gives, per ray family, the
+    (lo, hi) arrays those disks (and the walls, at distance D) hide. Stops at the first
+    stage whose union covers every family, or when all ``count_all`` disks are in. Returns
+    (D per stage, union per stage): a target wholly beyond D_s (N > D_s) in a direction of
+    stage s's union is blocked, and when the last union covers, everything beyond its D is.
     """
     Ds: list[float] = []
-    unions: list[list[_AngleUnion]] = []
+    unions: list[_AngleUnion] = []
     count = min(FIRST_HIDERS, count_all)
     while count_all > 0:
         hiders = order[:count]
         D = float(F[hiders[-1]])
-        families = [_AngleUnion(lo, hi) for lo, hi in intervals(hiders, D)]
+        union = _AngleUnion(intervals(hiders, D))
         Ds.append(D)
-        unions.append(families)
-        if all(u.covers for u in families) or count >= count_all:
+        unions.append(union)
+        if union.covers or count >= count_all:
             break
         count = min(count_all, count * HIDER_GROWTH)
     return Ds, unions
 
 
-def _staged_hidden(angles: np.ndarray, near: np.ndarray, family: np.ndarray, Ds: list[float], unions: list[list[_AngleUnion]]) -> np.ndarray:
+def _staged_hidden(angles: np.ndarray, near: np.ndarray, family: np.ndarray, Ds: list[float], unions: list[_AngleUnion]) -> np.ndarray:
     """(K,) bool: candidate rays hidden by the last stage wholly nearer than their target."""
     hidden = np.zeros(len(angles), dtype=bool)
     if not Ds:
         return hidden
     stage = np.searchsorted(np.array(Ds), near, side="left") - 1
-    for s in np.unique(stage[stage >= 0]).tolist():
-        for f, union in enumerate(unions[s]):
-            rows = np.flatnonzero((stage == s) & (family == f))
-            if rows.size:
-                hidden[rows] = union.contains(angles[rows])
+    for s in range(len(Ds)):
+        rows = np.flatnonzero(stage == s)
+        if rows.size:
+            hidden[rows] = unions[s].contains(angles[rows], family[rows])
     return hidden
 
 
@@ -273,6 +299,10 @@ class TangentGraph:
         self.circles_opened = 0
         self.segment_tests = 0
         self._pinch = self._pinch_angles()
+        self._rows = None
+        self._graze_sq = self.R**2 * (1.0 + GRAZE)
+        # the grid of DiskObstacleSet finds the disks near each segment in large worlds
+        self._grid_set = DiskObstacleSet(np.stack((self.cx, self.cy), 1), self.R, ((self.bounds[0], self.bounds[1]), (self.bounds[2], self.bounds[3]))) if self.n > SMALL_WORLD else None
 
     # ----------------------------------------------------------------- nodes
     def _add_nodes(self, xs, ys, circles, angles) -> int:
@@ -389,7 +419,7 @@ class TangentGraph:
             return [(lo, hi)]
 
         Ds, unions = _staged_unions(order, F, self.n, intervals)
-        D = Ds[-1] if Ds and unions[-1][0].covers else math.inf
+        D = Ds[-1] if Ds and unions[-1].covers else math.inf
         targets = np.flatnonzero(N <= D)
         if targets.size == 0:
             return
@@ -405,20 +435,35 @@ class TangentGraph:
         self._test_and_add_point_segments(qx, qy, tx[keep], ty[keep], j[keep], ang[keep])
 
     def _free_segments(self, ax, ay, bx, by, own_a, own_b) -> np.ndarray:
-        """(K,) bool: segment a-b is free of every disk but its own (-1: none), ends in B."""
+        """(K,) bool: segment a-b is free of every disk but its own (-1: none), ends in B.
+
+        Free: |c_k - segment|^2 > R_k^2 (1 + GRAZE) for every other disk k. Small worlds
+        test every disk near the segments' source in one dense pass; large ones the disks of
+        the grid cells each segment crosses.
+        """
         xmin, xmax, ymin, ymax = self.bounds
         ok = (xmin <= bx) & (bx <= xmax) & (ymin <= by) & (by <= ymax) & (xmin <= ax) & (ax <= xmax) & (ymin <= ay) & (ay <= ymax)
         self.segment_tests += len(ax)
         if self.n == 0 or not ok.any():
             return ok
-        # Disks within reach of the segments: their nearest points lie within S of the source.
-        px, py = ax[0], ay[0]
-        reach = math.sqrt(float(np.max((bx - px) ** 2 + (by - py) ** 2))) + float(np.max(np.hypot(ax - px, ay - py)))
-        dx, dy = self.cx - px, self.cy - py
-        near = np.flatnonzero(np.hypot(dx, dy) - self.R <= reach)
-        if near.size == 0:
-            return ok
-        kx, ky, kr2 = self.cx[near], self.cy[near], self.R[near] ** 2 * (1.0 + GRAZE)
+        if self.n > SMALL_WORLD:
+            rows = np.flatnonzero(ok)
+            pairs = self._grid_set.near_segments(np.stack((ax[rows], ay[rows]), 1), np.stack((bx[rows], by[rows]), 1))
+            if pairs is not None:
+                seg, disk = pairs
+                disk = self._grid_set.source_index[disk]
+                seg = rows[seg]
+                fx, fy = ax[seg] - self.cx[disk], ay[seg] - self.cy[disk]
+                ddx, ddy = bx[seg] - ax[seg], by[seg] - ay[seg]
+                len_sq = ddx * ddx + ddy * ddy
+                t = -(fx * ddx + fy * ddy) / np.where(len_sq > 0.0, len_sq, 1.0)
+                t = np.minimum(np.maximum(t, 0.0), 1.0)
+                ex, ey = fx + t * ddx, fy + t * ddy
+                hit = (ex * ex + ey * ey <= self._graze_sq[disk]) & (disk != own_a[seg]) & (disk != own_b[seg])
+                ok[seg[hit]] = False
+                return ok
+        near = np.arange(self.n)
+        kx, ky, kr2 = self.cx, self.cy, self._graze_sq
         rows = max(1, DENSE_LIMIT // near.size)
         for s in range(0, len(ax), rows):
             sl = slice(s, s + rows)
@@ -468,6 +513,34 @@ class TangentGraph:
             self.adjacency[self.START].append((v, length, None))
             self.segments.append((self.START, v))
 
+    def _row(self, i: int):
+        """For circle i against every disk k: direction beta to c_k, the outer and inner
+        tangent angles, the far / near sides of the hidden intervals, N_k and F_k (N_i = F_i
+        = inf). Small worlds compute all rows at once, the first time."""
+        if self.n <= SMALL_WORLD:
+            if self._rows is None:
+                self._rows = self._rows_of(np.arange(self.n))
+            return tuple(a[i] for a in self._rows)
+        return tuple(a[0] for a in self._rows_of(np.array([i])))
+
+    def _rows_of(self, rows: np.ndarray):
+        Ri = self.R[rows, None]
+        dx = self.cx[None, :] - self.cx[rows, None]
+        dy = self.cy[None, :] - self.cy[rows, None]
+        d = np.hypot(dx, dy)
+        safe = np.maximum(d, 1e-300)
+        beta = np.arctan2(dy, dx)
+        a_out = np.arccos(np.clip((Ri - self.R) / safe, -1.0, 1.0))
+        a_in = np.arccos(np.clip((Ri + self.R) / safe, -1.0, 1.0))
+        overlap = d < Ri + self.R
+        h = np.arccos(np.clip((Ri * Ri + d * d - self.R**2) / (2.0 * Ri * safe), -1.0, 1.0))
+        far_side = np.where(overlap, np.maximum(a_out, h), a_out)
+        near_side = np.where(overlap, -h, a_in)
+        N, F = d - self.R, d + self.R
+        N[np.arange(len(rows)), rows] = np.inf
+        F[np.arange(len(rows)), rows] = np.inf
+        return beta, a_out, a_in, far_side, near_side, N, F
+
     def _open_circle(self, i: int) -> None:
         """Tangents of circle i to the unopened circles and the goal, then its arcs."""
         self.opened[i] = True
@@ -476,30 +549,25 @@ class TangentGraph:
         own_lo, own_hi = self.blocked_intervals(i)
         if own_lo.size and (own_hi - own_lo).max() >= TWO_PI:
             return  # no free point on this circle
-        dx, dy, d, N, F, order = self._hider_order(ci_x, ci_y, Ri, i)
-        beta = np.arctan2(dy, dx)
-        ratio_out = np.clip((Ri - self.R) / np.maximum(d, 1e-300), -1.0, 1.0)
-        a_out = np.arccos(ratio_out)
-        a_in = np.arccos(np.clip((Ri + self.R) / np.maximum(d, 1e-300), -1.0, 1.0))
-        overlap = d < Ri + self.R
-        cos_h = np.clip((Ri * Ri + d * d - self.R**2) / (2.0 * Ri * np.maximum(d, 1e-300)), -1.0, 1.0)
-        h = np.arccos(cos_h)
-        far_side = np.where(overlap, np.maximum(a_out, h), a_out)
-        near_side = np.where(overlap, -h, a_in)
+        beta, a_out, a_in, far_side, near_side, N, F = self._row(i)
         others = self.n - 1
-        lo_plus, hi_plus = beta - far_side + HIDE_MARGIN, beta - near_side - HIDE_MARGIN
-        lo_minus, hi_minus = beta + near_side + HIDE_MARGIN, beta + far_side - HIDE_MARGIN
+        if self.n <= SMALL_WORLD:
+            Ds, unions, D = [], [], math.inf  # every candidate goes to the segment test
+        else:
+            order = np.argsort(F, kind="stable")
+            lo_plus, hi_plus = beta - far_side + HIDE_MARGIN, beta - near_side - HIDE_MARGIN
+            lo_minus, hi_minus = beta + near_side + HIDE_MARGIN, beta + far_side - HIDE_MARGIN
 
-        def intervals(hiders, D):
-            phi = math.atan2(math.sqrt(max(D * D - Ri * Ri, 0.0)), Ri)
-            out = []
-            for sign, lo, hi in ((1.0, lo_plus, hi_plus), (-1.0, lo_minus, hi_minus)):
-                wl, wh = self._wall_exit_intervals(ci_x, ci_y, D, sign * phi)
-                out.append((np.concatenate((lo[hiders], wl, own_lo)), np.concatenate((hi[hiders], wh, own_hi))))
-            return out
+            def intervals(hiders, D):
+                phi = math.atan2(math.sqrt(max(D * D - Ri * Ri, 0.0)), Ri)
+                out = []
+                for sign, lo, hi in ((1.0, lo_plus, hi_plus), (-1.0, lo_minus, hi_minus)):
+                    wl, wh = self._wall_exit_intervals(ci_x, ci_y, D, sign * phi)
+                    out.append((np.concatenate((lo[hiders], wl, own_lo)), np.concatenate((hi[hiders], wh, own_hi))))
+                return out
 
-        Ds, unions = _staged_unions(order, F, others, intervals)
-        D = Ds[-1] if Ds and all(u.covers for u in unions[-1]) else math.inf
+            Ds, unions = _staged_unions(order, F, others, intervals)
+            D = Ds[-1] if Ds and unions[-1].covers else math.inf
         candidates = np.flatnonzero((N <= D) & ~self.opened)
         candidates = candidates[candidates != i]
         # Outer tangents of every candidate, inner ones of those apart from circle i (exact).
@@ -519,8 +587,9 @@ class TangentGraph:
         outer_kind = np.concatenate((np.ones(2 * nc, dtype=bool), np.zeros(2 * ni + 2, dtype=bool)))
         target_near = np.concatenate((N[candidates], N[candidates], N[inner], N[inner], [gd, gd]))
         # hidden by the disks wholly nearer than the target (family 0: +, 1: -)
-        hidden = _staged_hidden(alpha, target_near, (family < 0).astype(np.int64), Ds, unions)
-        keep = ~hidden & ~_in_intervals(alpha, own_lo, own_hi)
+        keep = ~_in_intervals(alpha, own_lo, own_hi)
+        if Ds:
+            keep &= ~_staged_hidden(alpha, target_near, (family < 0).astype(np.int64), Ds, unions)
         if gd <= Ri:
             keep[-2:] = False
         j, alpha, outer_kind = j[keep], alpha[keep], outer_kind[keep]
