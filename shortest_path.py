@@ -267,10 +267,14 @@ def _free_polyline(graph, nodes, sweeps, optimum, clearance, tolerance, checker,
                 delta = min(delta, 0.25 * float(d.min()))
     delta = max(delta, 1e-13 * scale)
     theta = {k: math.sqrt(6.0 * tolerance) for k in circles}  # chord angle per circle
+    xmin, xmax, ymin, ymax = graph.bounds
     for k in circles:
         i = elements[k][1]
-        d = np.hypot(graph.cx - graph.cx[i], graph.cy - graph.cy[i]) - graph.R - graph.R[i]
+        cx, cy, R = float(graph.cx[i]), float(graph.cy[i]), float(graph.R[i])
+        d = np.hypot(graph.cx - cx, graph.cy - cy) - graph.R - R
         d[i] = np.inf
+        walls = np.array([cx - xmin, xmax - cx, cy - ymin, ymax - cy]) - R
+        d = np.concatenate((d, walls))
         d = d[d > 0.0]
         if d.size:
             # the chord bulge R (1 / cos(theta / 2) - 1) ~ R theta^2 / 8 below half the gap

@@ -1,0 +1,213 @@
+"""shortest_path(): the exact shortest path among disks, returned as a strictly free polyline.
+
+Paths are verified with tests/exact_checker.py (independent of the package); optimal lengths
+against closed forms where a world has one (one circle: two tangents and an arc).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+import tangent_graph
+from exact_checker import path_type_problems, path_violations
+from obstacle import parse_circular_obstacles
+from planning import TerminationCondition
+from shortest_path import shortest_path
+
+
+def _solve(r, X, Y, obstacles, start, goal, **options):
+    options.setdefault("clearance", 1e-9 * max(X, Y))
+    return shortest_path(r, X, Y, parse_circular_obstacles(obstacles), start, goal, **options)
+
+
+def _assert_good(r, X, Y, obstacles, start, goal, p, result, tolerance=1e-3):
+    assert result.solved, result.reason
+    assert result.algorithm == "shortest"
+    assert not path_type_problems(p)
+    assert p[0] == start and p[-1] == goal
+    problems = path_violations(p, r, X, Y, obstacles, start, goal)
+    assert not problems, problems[:3]
+    length = sum(math.dist(a, b) for a, b in zip(p, p[1:]))
+    assert result.optimal_length is not None
+    assert length >= result.optimal_length * (1 - 1e-12)
+    assert length <= (1 + tolerance) * result.optimal_length
+    assert result.path_length == pytest.approx(length, rel=1e-12)
+    assert result.optimal_length >= math.dist(start, goal) * (1 - 1e-15)
+
+
+def _one_circle_length(c, R, s, g):
+    """Two tangents and the arc between them around one circle (the arc on the short side)."""
+    ds, dg = math.dist(s, c), math.dist(g, c)
+    angle = abs(math.atan2(s[1] - c[1], s[0] - c[0]) - math.atan2(g[1] - c[1], g[0] - c[0]))
+    angle = min(angle, 2 * math.pi - angle)
+    arc = angle - math.acos(R / ds) - math.acos(R / dg)
+    assert arc > 0  # else the straight segment is free: not a one-circle world
+    return math.sqrt(ds * ds - R * R) + math.sqrt(dg * dg - R * R) + R * arc
+
+
+def _random_world(seed, n, size=20.0, r=0.3):
+    rng = np.random.default_rng(seed)
+    obstacles = [(float(x), float(y), float(rr)) for x, y, rr in zip(rng.uniform(-1, size + 1, n), rng.uniform(-1, size + 1, n), rng.uniform(0.2, 1.0, n))]
+    points = []
+    while len(points) < 2:
+        q = (float(rng.uniform(r, size - r)), float(rng.uniform(r, size - r)))
+        if all(math.dist(q, o[:2]) > o[2] + r + 1e-6 for o in obstacles):
+            points.append(q)
+    return r, size, size, obstacles, points[0], points[1]
+
+
+def test_straight_line_when_visible():
+    obstacles = [(5.0, 8.0, 1.0), (5.0, 2.0, 1.0)]
+    G, p, result = _solve(0.5, 10.0, 10.0, obstacles, (1.0, 5.0), (9.0, 5.0))
+    assert p == [(1.0, 5.0), (9.0, 5.0)]
+    assert result.optimal_length == 8.0
+    _assert_good(0.5, 10.0, 10.0, obstacles, (1.0, 5.0), (9.0, 5.0), p, result)
+
+
+@pytest.mark.parametrize("r", [0.0, 0.5])
+def test_one_circle_is_two_tangents_and_an_arc(r):
+    obstacles = [(5.0, 5.0, 1.5 - r)]
+    start, goal = (1.0, 4.0), (9.0, 5.5)
+    G, p, result = _solve(r, 10.0, 10.0, obstacles, start, goal)
+    assert result.optimal_length == pytest.approx(_one_circle_length((5.0, 5.0), 1.5, start, goal), rel=1e-12)
+    _assert_good(r, 10.0, 10.0, obstacles, start, goal, p, result)
+
+
+@pytest.mark.parametrize("tolerance", [1e-2, 1e-3, 1e-5])
+def test_length_tolerance_is_met(tolerance):
+    obstacles = [(5.0, 5.0, 2.0)]
+    start, goal = (1.0, 5.0), (9.0, 5.0)
+    G, p, result = _solve(0.5, 10.0, 10.0, obstacles, start, goal, length_tolerance=tolerance)
+    _assert_good(0.5, 10.0, 10.0, obstacles, start, goal, p, result, tolerance)
+
+
+def _wall_with_gap(gap):
+    """A column of C-space disks (R = 1) at x = 5 from below the box to above it, with one
+    C-space gap of ``gap`` (workspace gap 2r + gap) between y = 4.5 and 4.5 + gap."""
+    r = 0.5
+    lower = [(5.0, y, 0.5) for y in (-0.5, 0.5, 1.5, 2.5, 3.5)]
+    upper = [(5.0, 5.5 + gap + k, 0.5) for k in range(6)]
+    return r, 10.0, 10.0, lower + upper, (2.0, 5.0), (8.0, 5.0)
+
+
+@pytest.mark.parametrize("gap", [1e-6, 1e-5])
+def test_a_gap_just_wider_than_the_robot_passes(gap):
+    r, X, Y, obstacles, start, goal = _wall_with_gap(gap)
+    G, p, result = _solve(r, X, Y, obstacles, start, goal)
+    _assert_good(r, X, Y, obstacles, start, goal, p, result)
+    # through the gap: about start -> (5, 4.5) -> goal, around the top of the lower column
+    assert result.optimal_length == pytest.approx(2 * math.hypot(3.0, 0.5), rel=1e-2)
+
+
+def test_exactly_touching_disks_block():
+    r, X, Y, obstacles, start, goal = _wall_with_gap(0.0)
+    G, p, result = _solve(r, X, Y, obstacles, start, goal)
+    assert p == [] and not result.solved
+    assert result.reason.startswith("search exhausted")
+    assert result.optimal_length is None
+
+
+def test_touching_pair_between_walls_blocks_and_a_tiny_gap_opens_it():
+    # r = 0: two disks touching each other at (5, 5) and the walls y = 0 and y = 10 exactly.
+    obstacles = [(5.0, 2.5, 2.5), (5.0, 7.5, 2.5)]
+    G, p, result = _solve(0.0, 10.0, 10.0, obstacles, (1.0, 5.0), (9.0, 5.0))
+    assert p == [] and result.reason.startswith("search exhausted")
+    # one disk shrunk by 1e-6: a gap at the wall y = 0 (and one between the disks)
+    opened = [(5.0, 2.5, 2.5 - 1e-6), (5.0, 7.5, 2.5)]
+    G, p, result = _solve(0.0, 10.0, 10.0, opened, (1.0, 5.0), (9.0, 5.0))
+    _assert_good(0.0, 10.0, 10.0, opened, (1.0, 5.0), (9.0, 5.0), p, result)
+
+
+def test_disk_touching_both_walls_blocks():
+    obstacles = [(5.0, 5.0, 5.0)]
+    G, p, result = _solve(0.0, 10.0, 10.0, obstacles, (1.0, 5.0), (9.0, 5.0))
+    assert p == [] and result.reason.startswith("search exhausted")
+
+
+def test_obstacle_partly_outside_the_box_and_start_and_goal_on_the_wall():
+    r = 0.5
+    obstacles = [(5.0, -1.0, 1.5), (5.0, 30.0, 3.0)]  # the second lies wholly outside
+    start, goal = (1.0, 0.5), (9.0, 0.5)  # on the wall y = r
+    G, p, result = _solve(r, 10.0, 10.0, obstacles, start, goal)
+    assert result.optimal_length == pytest.approx(_one_circle_length((5.0, -1.0), 2.0, start, goal), rel=1e-12)
+    _assert_good(r, 10.0, 10.0, obstacles, start, goal, p, result)
+
+
+def test_same_start_and_goal_is_one_point():
+    G, p, result = _solve(0.5, 10.0, 10.0, [(5.0, 5.0, 1.0)], (2.0, 2.0), (2.0, 2.0))
+    assert p == [(2.0, 2.0)]
+    assert result.solved and result.optimal_length == 0.0 and result.path_length == 0.0
+
+
+def test_coincident_and_contained_obstacles_change_nothing():
+    start, goal = (1.0, 4.0), (9.0, 5.5)
+    single = _solve(0.3, 10.0, 10.0, [(5.0, 5.0, 1.2)], start, goal)[2]
+    crowded = [(5.0, 5.0, 1.2), (5.0, 5.0, 1.2), (5.2, 5.1, 0.5), (5.0, 5.0, 1.2), (5.0, 5.0, 1.0)]
+    G, p, result = _solve(0.3, 10.0, 10.0, crowded, start, goal)
+    assert result.details["disks_dropped"] == 4
+    assert result.optimal_length == single.optimal_length
+    _assert_good(0.3, 10.0, 10.0, crowded, start, goal, p, result)
+
+
+@pytest.mark.parametrize("seed", range(8))
+def test_random_small_worlds_are_exact(seed):
+    r, X, Y, obstacles, start, goal = _random_world(seed, 25, size=12.0)
+    G, p, result = _solve(r, X, Y, obstacles, start, goal)
+    if p:
+        _assert_good(r, X, Y, obstacles, start, goal, p, result)
+    else:
+        assert result.reason.startswith("search exhausted")
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_hiding_in_large_worlds_keeps_the_optimum(seed, monkeypatch):
+    """The lazy search with hidden-interval pruning (n > SMALL_WORLD) finds the same optimum
+    as testing every candidate tangent."""
+    r, X, Y, obstacles, start, goal = _random_world(100 + seed, 160, size=25.0)
+    G, p, pruned = _solve(r, X, Y, obstacles, start, goal)
+    if p:
+        _assert_good(r, X, Y, obstacles, start, goal, p, pruned)
+    monkeypatch.setattr(tangent_graph, "SMALL_WORLD", 10**9)
+    full = _solve(r, X, Y, obstacles, start, goal)[2]
+    assert pruned.solved == full.solved
+    if full.solved:
+        assert pruned.optimal_length == pytest.approx(full.optimal_length, rel=1e-12)
+        assert pruned.details["segment_tests"] < full.details["segment_tests"]
+
+
+def test_the_same_input_gives_the_same_path():
+    r, X, Y, obstacles, start, goal = _random_world(3, 80, size=20.0)
+    first = _solve(r, X, Y, obstacles, start, goal)
+    second = _solve(r, X, Y, obstacles, start, goal)
+    assert first[1] == second[1]
+    assert first[2].optimal_length == second[2].optimal_length
+
+
+def _ring_world():
+    """A closed ring of 40 overlapping C-space disks around the goal: no path."""
+    obstacles = [(10.0 + 5.0 * math.cos(t), 10.0 + 5.0 * math.sin(t), 0.5) for t in np.linspace(0, 2 * math.pi, 40, endpoint=False)]
+    return 0.3, 20.0, 20.0, obstacles, (1.0, 1.0), (10.0, 10.0)
+
+
+def test_no_path_exhausts_the_search_and_a_limit_stops_it():
+    r, X, Y, obstacles, start, goal = _ring_world()
+    G, p, result = _solve(r, X, Y, obstacles, start, goal)
+    assert p == [] and not result.solved and result.reason.startswith("search exhausted")
+    G, p, result = _solve(r, X, Y, obstacles, start, goal, termination=TerminationCondition(max_iterations=1))
+    assert p == [] and result.reason.startswith("iteration limit")
+
+
+def test_graph_is_drawn():
+    matplotlib = pytest.importorskip("matplotlib")
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    G, p, result = _solve(0.5, 10.0, 10.0, [(5.0, 5.0, 1.0), (3.0, 6.0, 0.8)], (1.0, 4.0), (9.0, 6.0))
+    fig, ax = plt.subplots()
+    G.draw(ax)
+    assert len(ax.collections) >= 2
+    plt.close(fig)
+    assert result.tree_size == len(G) and result.details["circles_opened"] >= 1
