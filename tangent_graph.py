@@ -51,12 +51,15 @@ PINCH_ANGLE = 1e-9
 #: hidden intervals are shrunk by this much (radians) on each side before use (rounding)
 HIDE_MARGIN = 1e-9
 #: first number of disks taken as hiders when a circle is opened, and the growth factor
-FIRST_HIDERS, HIDER_GROWTH = 8, 2
+FIRST_HIDERS, HIDER_GROWTH = 24, 3
 #: largest (rows x columns) of one dense test; bigger tests are split into row chunks
 DENSE_LIMIT = 1 << 19
 #: up to this many disks, opening a circle tests every candidate (no hiding) and the
 #: geometry of all pairs is computed once
 SMALL_WORLD = 64
+#: large worlds test segments through the grid when (segments x disks) exceeds this (the dense
+#: pass measured slower on forest_300 even at 2^15 pairs)
+DENSE_PAIRS = 0
 
 
 def prepare_disks(obstacles: np.ndarray, r: float, xmax: float, ymax: float) -> dict[str, Any]:
@@ -446,7 +449,7 @@ class TangentGraph:
         self.segment_tests += len(ax)
         if self.n == 0 or not ok.any():
             return ok
-        if self.n > SMALL_WORLD:
+        if self.n > SMALL_WORLD and len(ax) * self.n > DENSE_PAIRS:
             rows = np.flatnonzero(ok)
             pairs = self._grid_set.near_segments(np.stack((ax[rows], ay[rows]), 1), np.stack((bx[rows], by[rows]), 1))
             if pairs is not None:
