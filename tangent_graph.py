@@ -24,10 +24,13 @@ Visibility pruning when a circle is opened: the tangent rays leaving circle i fo
 families (turning either way), each indexed by the angle alpha of the tangent point. A disk
 k hides an interval of alpha (its rays hit D_k within distance F_k = |c_i - c_k| + R_k of
 c_i); a candidate whose target lies farther than F_k (at least N_j = |c_i - c_j| - R_j) in a
-hidden direction is dropped without a segment test. Disks are taken in order of F; once the
-hidden intervals (plus the walls' and circle i's own blocked intervals) cover both families,
-every farther disk is hidden and the search over disks stops. The remaining candidates are
-tested in one vectorised call against the disks that can reach them.
+hidden direction is dropped without a segment test. Disks are taken in order of F, in stages
+of growing size (8, 16, 32, ...); a candidate is checked against the union of the last stage
+wholly nearer than it, and once a stage's union (plus the walls' and circle i's own blocked
+intervals) covers both families, every farther disk is hidden and the stages stop. The
+remaining candidates are tested in one vectorised call (in large worlds through the grid of
+:class:`obstacle.DiskObstacleSet`). Worlds of at most :data:`SMALL_WORLD` disks skip the
+hiding: there one dense test of every candidate is cheaper.
 """
 
 from __future__ import annotations
@@ -151,24 +154,6 @@ def _overlap_pairs(cx, cy, ro, R, r) -> tuple[np.ndarray, np.ndarray]:
 
 def _mod2pi(x):
     return np.mod(x, TWO_PI)
-
-
-def _covers(lo: np.ndarray, hi: np.ndarray) -> bool:
-    """Whether the union of the angle intervals [lo, hi] covers the whole circle."""
-    width = hi - lo
-    if width.size == 0:
-        return False
-    if width.max() >= TWO_PI:
-        return True
-    ok = width >= 0.0
-    lo = _mod2pi(lo[ok])
-    if lo.size == 0:
-        return False
-    order = np.argsort(lo)
-    lo = lo[order]
-    hi = lo + width[ok][order]
-    run = np.maximum.accumulate(hi)
-    return bool(run[-1] >= lo[0] + TWO_PI and not (lo[1:] > run[:-1]).any())
 
 
 def _in_intervals(angles: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
@@ -381,7 +366,9 @@ class TangentGraph:
         if i >= 0 and not self.opened[i]:
             self._open_circle(i)
 
-    def _hider_order(self, px: float, py: float, own_radius: float, exclude: int):
+    def _hider_order(self, px: float, py: float, exclude: int):
+        """Offsets, distances, N = d - R, F = d + R from point p to every disk (inf for
+        ``exclude``), and the disks in order of F."""
         dx, dy = self.cx - px, self.cy - py
         d = np.hypot(dx, dy)
         N, F = d - self.R, d + self.R
@@ -411,7 +398,7 @@ class TangentGraph:
         self._test_and_add_point_segments(qx, qy, np.array([gx]), np.array([gy]), np.array([-1]), np.array([0.0]))
         if self.n == 0:
             return
-        dx, dy, d, N, F, order = self._hider_order(qx, qy, 0.0, -1)
+        dx, dy, d, N, F, order = self._hider_order(qx, qy, -1)
         beta = np.arctan2(dy, dx)
         half = np.arcsin(np.clip(self.R / np.maximum(d, 1e-300), 0.0, 1.0))
 
