@@ -39,7 +39,7 @@ from planning import (
     rrt_connect,
     shortcut_path,
 )
-from validation import finite_number, real_number, workspace
+from validation import configuration, finite_number, real_number, workspace
 
 __all__ = [
     "ALGORITHMS",
@@ -162,28 +162,7 @@ class CircularMobileRobotPathPlanning:
     # ----------------------------------------------------------------- checks
     def _configuration(self, q: Any, name: str) -> tuple[float, ...]:
         """Validate qI / qG: 2 or 3 finite numbers, position in the box and collision-free."""
-        if isinstance(q, (str, bytes)) or not hasattr(q, "__len__"):
-            raise TypeError(f"{name} must be (x, y) or (x, y, theta), got {q!r}")
-        if len(q) not in (2, 3):
-            raise ValueError(f"{name} must have 2 entries (x, y) or 3 (x, y, theta), got {len(q)}: {q!r}")
-        values = tuple(finite_number(v, f"{name}[{i}]") for i, v in enumerate(q))
-        (xmin, xmax), (ymin, ymax) = self.cspace
-        for axis, value, low, high, size in (("x", values[0], xmin, xmax, self.Xmax), ("y", values[1], ymin, ymax, self.Ymax)):
-            if not low <= value <= high:
-                raise ValueError(
-                    f"{name} {axis} = {value:g} is outside [{low:g}, {high:g}]: a robot of radius "
-                    f"{self.robot_radius:g} centred there would leave the workspace [0, {size:g}]"
-                )
-        hit = self.collision_checker.colliding_obstacle(values)
-        if hit is not None:
-            ox, oy, orad = self.obstacles[hit]
-            distance = math.hypot(values[0] - ox, values[1] - oy)
-            raise ValueError(
-                f"{name} = ({values[0]:g}, {values[1]:g}) is in collision with obstacle {hit} "
-                f"(x={ox:g}, y={oy:g}, r={orad:g}): the centre is {distance:g} from it, "
-                f"not more than r + r_o = {self.robot_radius + orad:g}"
-            )
-        return values
+        return configuration(q, name, self.robot_radius, self.Xmax, self.Ymax, self.obstacles, self.collision_checker.colliding_obstacle)
 
     # --------------------------------------------------------------- planning
     def plan(self, qI: Sequence[float], qG: Sequence[float]) -> tuple[Graph | TreePair, list[tuple[float, float]]]:
