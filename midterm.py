@@ -24,6 +24,7 @@ from typing import Any, Sequence
 import numpy as np
 import numpy.random  # noqa: F401  (numpy imports it lazily: pay that at import, not in plan())
 
+from barrier import BarrierCertificate, find_barrier
 from graph import Graph, TreePair
 from motion_plan import apply_motions, format_motions, motion_parameterisation, motions_from_path
 from obstacle import parse_circular_obstacles
@@ -43,10 +44,12 @@ from validation import configuration, finite_number, real_number, workspace
 
 __all__ = [
     "ALGORITHMS",
+    "BarrierCertificate",
     "CircularMobileRobotPathPlanning",
     "DEFAULT_MAX_ITERATIONS",
     "DEFAULT_TIME_LIMIT",
     "apply_motions",
+    "find_barrier",
     "format_motions",
     "motion_parameterisation",
     "motions_from_path",

@@ -1,0 +1,627 @@
+"""The proof that no path exists: a closed barrier of touching C-space disks and walls.
+
+With R_i = r + r_o,i, B = [r, Xmax - r] x [r, Ymax - r] (closed) and D_i the closed disk of
+radius R_i around c_i, the free positions are F = B minus the D_i and the forbidden set is
+E = (plane minus B) union the D_i. qI and qG lie in different components of F exactly when
+a closed curve inside E winds around them differently, and such a curve can be taken from
+the *skeleton* of E (design note, section 1): a node per C-space disk, one node OUT for
+everything outside B, an edge i-j when D_i and D_j touch, an edge i-OUT for each wall D_i
+reaches. :class:`ContactGraph` builds that graph once per world; its
+:meth:`~ContactGraph.barrier` decides a query in one pass over a spanning forest and returns
+the separating cycle as a :class:`BarrierCertificate`. :func:`find_barrier` is the
+one-call form with the planner's input checks.
+
+Predicates (touching, reaching a wall, the side of a segment a point lies on) are exact:
+float filters, Fraction arithmetic only near ties (:func:`geometry.within_reach`,
+:func:`geometry.exact_sum_sign`). Angles are floats, but only their rounding to whole turns
+is used, which the exact side test keeps correct.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from fractions import Fraction
+from typing import Any, Sequence
+
+import numpy as np
+
+from geometry import exact_sum_sign, grid_index, within_reach
+from index_arrays import expand_ranges, run_sizes, run_starts, sorted_unique
+from obstacle import DiskObstacleSet, parse_circular_obstacles
+from validation import configuration, workspace
+
+__all__ = ["WALLS", "BarrierCertificate", "ContactGraph", "chain_polygon", "find_barrier"]
+
+#: the walls' names: x = 0, x = Xmax, y = 0, y = Ymax
+WALLS = ("left", "right", "bottom", "top")
+#: the walls counter-clockwise round the box: a route outside it passes them in this order
+_CCW = ("bottom", "right", "top", "left")
+_TWO_PI = 2.0 * math.pi
+#: relative rounding bound of the float side test (a cross product of two differences)
+_SIDE_FILTER = 1e-14
+#: coordinates beyond this (after dropping disks that miss the box) could overflow differences
+_LARGEST_COORDINATE = 1e300
+
+
+# ---------------------------------------------------------------------- the certificate
+@dataclass(frozen=True)
+class BarrierCertificate:
+    """A closed chain of obstacles and walls that separates qI from qG: the proof that no
+    path exists.
+
+    Attributes:
+        chain: obstacle indices (positions in the caller's ``circular_obstacles``, plain
+            ints) and wall names (``"left"`` x = 0, ``"right"`` x = Xmax, ``"bottom"``
+            y = 0, ``"top"`` y = Ymax), read cyclically (the last item is followed by the
+            first). Consecutive obstacles touch in C-space (|c_i - c_j| <= r_i + r_j + 2r);
+            an obstacle next to a wall reaches it (left: x_i - r_i <= 2r, right:
+            x_i + r_i >= Xmax - 2r, bottom: y_i - r_i <= 2r, top: y_i + r_i >= Ymax - 2r);
+            consecutive walls are adjacent sides of the box, joined round the corner between
+            them outside the workspace. Walls, if any, come last; no obstacle repeats.
+        around: ``"qG"`` or ``"qI"``: the point the chain encloses, i.e. whose winding is
+            non-zero. If both windings are non-zero (a chain that crosses itself), the one
+            of larger absolute winding, and ``"qG"`` when they are equal and opposite.
+        winding: (winding number about qI, winding number about qG) of :attr:`polygon`,
+            ints; they differ, and the chain is oriented so that the winding about
+            :attr:`around` is positive (counter-clockwise).
+        far_box: ``(x_low, y_low, x_high, y_high)``, the far lines beyond the walls:
+            x = x_low < 0 beyond the left wall, y = y_low < 0 beyond the bottom,
+            x = x_high > Xmax, y = y_high > Ymax.
+        polygon: the chain's polygon as a list of (x, y) vertices, closed implicitly
+            (:func:`chain_polygon`): each obstacle gives its centre; each wall w gives the
+            projection onto w's far line of the obstacle before it (if an obstacle comes
+            before), then the far corner between w and the next wall (if a wall comes
+            next) or the projection onto w's far line of the next obstacle. A
+            construction: it copies centre coordinates and far-line coordinates, so no
+            vertex rounds beyond the far lines themselves (``Xmax + M`` and ``Ymax + M``
+            round to nearest, M = max(Xmax, Ymax)). It lies in the forbidden set: a
+            segment between touching centres lies in the two disks, and the straight
+            piece from a centre to its far line lies in the disk up to the wall and
+            outside the box beyond it.
+
+    ``str(certificate)`` says it in words, e.g. "obstacles 3, 7, 12 and the left wall form
+    a closed barrier around qG".
+    """
+
+    chain: list
+    around: str
+    winding: tuple
+    far_box: tuple
+    polygon: list
+
+    def __str__(self) -> str:
+        obstacles = [str(item) for item in self.chain if not isinstance(item, str)]
+        walls: list[str] = []
+        for item in self.chain:
+            if isinstance(item, str) and item not in walls:
+                walls.append(item)
+        if len(obstacles) == 1:
+            subject = f"obstacle {obstacles[0]}"
+        elif walls:
+            subject = "obstacles " + ", ".join(obstacles)
+        else:
+            subject = "obstacles " + ", ".join(obstacles[:-1]) + " and " + obstacles[-1]
+        if walls:
+            names = walls[0] if len(walls) == 1 else ", ".join(walls[:-1]) + " and " + walls[-1]
+            subject += f" and the {names} wall" + ("s" if len(walls) > 1 else "")
+        return f"{subject} form a closed barrier around {self.around}"
+
+
+def _far_point(x: float, y: float, wall: str, far_box: tuple) -> tuple[float, float]:
+    """The projection of (x, y) onto the far line beyond ``wall``."""
+    x_low, y_low, x_high, y_high = far_box
+    if wall == "left":
+        return (x_low, y)
+    if wall == "right":
+        return (x_high, y)
+    if wall == "bottom":
+        return (x, y_low)
+    return (x, y_high)
+
+
+def _far_corner(first: str, second: str, far_box: tuple) -> tuple[float, float]:
+    """The far corner between two adjacent walls."""
+    x_low, y_low, x_high, y_high = far_box
+    pair = {first, second}
+    if len(pair) != 2 or pair in ({"left", "right"}, {"bottom", "top"}):
+        raise ValueError(f"walls {first!r} and {second!r} are not adjacent sides of the box")
+    x = x_low if "left" in pair else x_high
+    y = y_low if "bottom" in pair else y_high
+    return (x, y)
+
+
+def chain_polygon(chain: Sequence[Any], obstacles: np.ndarray, far_box: tuple) -> list[tuple[float, float]]:
+    """The polygon of a barrier chain, as :class:`BarrierCertificate` defines it.
+
+    Args:
+        chain: obstacle indices and wall names, read cyclically.
+        obstacles: (n, 3) array of (x, y, r_o) (:func:`obstacle.parse_circular_obstacles`).
+        far_box: ``(x_low, y_low, x_high, y_high)``, the far lines.
+
+    Returns:
+        The vertices, a list of (x, y) tuples of floats (the last joins the first).
+    """
+    def centre(item):
+        return float(obstacles[item][0]), float(obstacles[item][1])
+
+    vertices = []
+    count = len(chain)
+    for k, item in enumerate(chain):
+        if not isinstance(item, str):
+            vertices.append(centre(item))
+            continue
+        before, after = chain[k - 1], chain[(k + 1) % count]
+        if not isinstance(before, str):
+            vertices.append(_far_point(*centre(before), item, far_box))
+        if isinstance(after, str):
+            vertices.append(_far_corner(item, after, far_box))
+        else:
+            vertices.append(_far_point(*centre(after), item, far_box))
+    return vertices
+
+
+# --------------------------------------------------------------------- swept angles
+def _side_sign(ax: float, ay: float, bx: float, by: float, px: float, py: float) -> int:
+    """Sign of (a - p) x (b - p), exactly (Fraction arithmetic)."""
+    ux, uy = Fraction(ax) - Fraction(px), Fraction(ay) - Fraction(py)
+    vx, vy = Fraction(bx) - Fraction(px), Fraction(by) - Fraction(py)
+    cross = ux * vy - uy * vx
+    return (cross > 0) - (cross < 0)
+
+
+def _power_of_two_scaled(x: float, y: float) -> tuple[float, float]:
+    """(x, y) times the power of two that brings its larger component into [0.5, 1)."""
+    largest = max(abs(x), abs(y))
+    if largest == 0.0:
+        return x, y
+    exponent = math.frexp(largest)[1]
+    return math.ldexp(x, -exponent), math.ldexp(y, -exponent)
+
+
+def _careful_swept_angle(ax: float, ay: float, bx: float, by: float, px: float, py: float) -> float:
+    """:func:`_swept_angle` where the float side test is unsure: the two vectors rescaled
+    (exactly) so that products neither overflow nor underflow, and for a point nearly on
+    the segment, the side decided in Fraction arithmetic."""
+    ux, uy = _power_of_two_scaled(ax - px, ay - py)
+    vx, vy = _power_of_two_scaled(bx - px, by - py)
+    cross = ux * vy - uy * vx
+    dot = ux * vx + uy * vy
+    angle = math.atan2(cross, dot)
+    if abs(cross) > _SIDE_FILTER * (abs(ux * vy) + abs(uy * vx)) + 1e-300 or dot >= 0.0:
+        return angle  # the side is sure, or the angle is about 0 whichever it is
+    # About +-pi: the side decides which. Exactly on the segment (side 0) means p is not
+    # free; any answer will do, pi is taken.
+    side = _side_sign(ax, ay, bx, by, px, py)
+    return -abs(angle) if side < 0 else abs(angle)
+
+
+def _swept_angle(ax: float, ay: float, bx: float, by: float, px: float, py: float) -> float:
+    """The angle in [-pi, pi] swept by the segment a -> b as seen from p (not on it)."""
+    ux, uy, vx, vy = ax - px, ay - py, bx - px, by - py
+    cross = ux * vy - uy * vx
+    if abs(cross) > _SIDE_FILTER * (abs(ux * vy) + abs(uy * vx)) + 1e-300:
+        return math.atan2(cross, ux * vx + uy * vy)
+    return _careful_swept_angle(ax, ay, bx, by, px, py)
+
+
+def _swept_angles(ax: np.ndarray, ay: np.ndarray, bx: np.ndarray, by: np.ndarray, px: float, py: float) -> np.ndarray:
+    """:func:`_swept_angle` for arrays of segments (shape (P,)) and one point."""
+    ux, uy, vx, vy = ax - px, ay - py, bx - px, by - py
+    with np.errstate(over="ignore", invalid="ignore", under="ignore"):
+        a, b = ux * vy, uy * vx
+        cross = a - b
+        angle = np.arctan2(cross, ux * vx + uy * vy)
+        sure = np.abs(cross) > _SIDE_FILTER * (np.abs(a) + np.abs(b)) + 1e-300
+    unsure = (~sure).nonzero()[0]
+    for k in unsure.tolist():
+        angle[k] = _careful_swept_angle(float(ax[k]), float(ay[k]), float(bx[k]), float(by[k]), px, py)
+    return angle
+
+
+def _polygon_winding(vertices: Sequence[tuple[float, float]], px: float, py: float) -> int:
+    """Winding number of the closed polygon about p (not on it)."""
+    total = 0.0
+    previous = vertices[-1]
+    for vertex in vertices:
+        total += _swept_angle(previous[0], previous[1], vertex[0], vertex[1], px, py)
+        previous = vertex
+    return round(total / _TWO_PI)
+
+
+# ------------------------------------------------------------------- the contact graph
+class ContactGraph:
+    """The graph of touching C-space disks of one world, with everything outside the box as
+    one node OUT: the skeleton of the forbidden set, built once, queried per (qI, qG).
+
+    Nodes: the C-space disks that meet the box B (a disk that misses it changes no free
+    point and is left out) and OUT. Edges: i-j when |c_i - c_j| <= r_i + r_j + 2r; i-OUT
+    once for each wall that D_i reaches (a disk reaching two walls has two parallel
+    edges: together they close off a corner). Decided exactly (tangency touches).
+
+    Built in expected O(n) time: all pairs for at most :attr:`ALL_PAIRS_LIMIT` disks, else
+    a uniform grid over the box. Only the 2-core matters for cycles (a tree hanging off it
+    closes none), so the breadth-first spanning forest, and every query, covers the 2-core
+    only.
+
+    Embedding (for the winding numbers): edge i-j is the segment c_i c_j; edge i-OUT via
+    wall w is the straight piece from c_i perpendicular to w out to w's far line, then
+    along the far lines (:attr:`far_box`) to one hub, the far bottom-left corner. The far
+    lines lie outside B at distance M = max(Xmax, Ymax) from the walls; the piece from a
+    centre to a far line is in E wherever the centre lies (inside D_i up to the wall,
+    outside B beyond it; a centre beyond the far line goes back to it outside B).
+
+    Args:
+        robot_radius, Xmax, Ymax: checked values (:func:`validation.workspace`).
+        obstacles: (n, 3) float array of (x, y, r_o), r_o > 0 and finite
+            (:func:`obstacle.parse_circular_obstacles`); not checked again.
+
+    Raises:
+        ValueError: the box or a disk that meets it has coordinates beyond 1e300 (the
+            angle computations would overflow).
+
+    Attributes:
+        obstacle_index: (m,) int array, the caller's index of each node's disk.
+        touching: (k, 2) int array, pairs (i, j), i < j, of caller's indices that touch.
+        wall_contacts: list of (caller's index, wall name) for each disk-wall contact.
+        far_box: ``(x_low, y_low, x_high, y_high)`` = (-M, -M, Xmax + M, Ymax + M).
+    """
+
+    #: at most this many disks: every pair is tested in one vectorised call
+    ALL_PAIRS_LIMIT = 64
+    #: more 2-core edges than this: a query computes its angles in numpy, else in floats
+    VECTOR_QUERY_LIMIT = 40
+
+    def __init__(self, robot_radius: float, Xmax: float, Ymax: float, obstacles: np.ndarray):
+        r, X, Y = float(robot_radius), float(Xmax), float(Ymax)
+        self.robot_radius, self.Xmax, self.Ymax = r, X, Y
+        obstacles = np.asarray(obstacles, dtype=float).reshape(-1, 3)
+        self.obstacles = obstacles
+        margin = max(X, Y)
+        self.far_box = (-margin, -margin, X + margin, Y + margin)
+        self.obstacle_index = self._disks_meeting_box(obstacles)
+        kept = obstacles[self.obstacle_index]
+        if not all(math.isfinite(v) and abs(v) <= _LARGEST_COORDINATE for v in self.far_box) or (
+            len(kept) and float(np.abs(kept[:, :2]).max()) > _LARGEST_COORDINATE
+        ):
+            raise ValueError(f"the barrier constructions need coordinates below {_LARGEST_COORDINATE:g} in magnitude")
+        self._centres = [(float(x), float(y)) for x, y in kept[:, :2].tolist()]
+        m = len(kept)
+        self._out = m  # the node OUT
+        first, second = self._touching_pairs(kept)
+        walls = self._wall_contacts(kept)
+        self.touching = np.stack((self.obstacle_index[first], self.obstacle_index[second]), axis=1).reshape(-1, 2)
+        self.wall_contacts = [(int(self.obstacle_index[i]), wall) for i, wall in walls]
+        # Edges as (u, v, wall or None), u -> v the direction of the embedding.
+        edges = [(i, j, None) for i, j in zip(first.tolist(), second.tolist())]
+        edges += [(i, m, wall) for i, wall in walls]
+        self._edges = edges
+        self._build_forest(m, edges)
+
+    # ------------------------------------------------------------ construction
+    def _disks_meeting_box(self, obstacles: np.ndarray) -> np.ndarray:
+        """Indices of the disks that may meet B (kept when unsure: keeping one is harmless)."""
+        r, X, Y = self.robot_radius, self.Xmax, self.Ymax
+        x, y, radius = obstacles[:, 0], obstacles[:, 1], obstacles[:, 2] + r
+        with np.errstate(over="ignore", invalid="ignore"):
+            gap_x = np.maximum(np.maximum(r - x, x - (X - r)), 0.0)
+            gap_y = np.maximum(np.maximum(r - y, y - (Y - r)), 0.0)
+            slack = 1e-9 * (radius + np.abs(x) + np.abs(y) + X + Y)
+            misses = np.hypot(gap_x, gap_y) > radius + slack
+        return (~misses).nonzero()[0]
+
+    def _touching_pairs(self, kept: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Local index pairs (i < j) of the kept disks that touch in C-space, exactly."""
+        m = len(kept)
+        if m < 2:
+            empty = np.empty(0, dtype=np.int64)
+            return empty, empty
+        if m <= self.ALL_PAIRS_LIMIT:
+            first, second = np.triu_indices(m, 1)
+        else:
+            first, second = self._grid_candidates(kept)
+        r = self.robot_radius
+        terms = np.empty((len(first), 4))
+        terms[:, 0] = kept[first, 2]
+        terms[:, 1] = kept[second, 2]
+        terms[:, 2:] = r
+        touch = within_reach(kept[first, :2], kept[second, :2], terms).nonzero()[0]
+        return first[touch].astype(np.int64), second[touch].astype(np.int64)
+
+    def _grid_candidates(self, kept: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Pairs (i < j) whose C-space bounding boxes share a cell of a uniform grid over B:
+        a superset of the touching pairs (touching disks have overlapping boxes, and
+        clamping points beyond the grid into its border cells keeps the overlap)."""
+        r, X, Y = self.robot_radius, self.Xmax, self.Ymax
+        m = len(kept)
+        width, height = max(X - 2 * r, 1e-300), max(Y - 2 * r, 1e-300)
+        radius = kept[:, 2] + r
+        # About one disk per cell, cells no smaller than a typical disk, at most ~9 m cells.
+        cell = max(math.sqrt(width * height / m), 2.0 * float(np.median(radius)), width / (4 * m), height / (4 * m))
+        nx = max(1, min(4 * m, int(math.ceil(width / cell))))
+        ny = max(1, min(4 * m, int(math.ceil(height / cell))))
+        reach = radius * (1.0 + 1e-9) + 1e-7 * cell  # absorbs rounding of the cell arithmetic
+        x, y = kept[:, 0], kept[:, 1]
+        ix0 = grid_index(x - reach, r, cell, nx)
+        ix1 = grid_index(x + reach, r, cell, nx)
+        iy0 = grid_index(y - reach, r, cell, ny)
+        iy1 = grid_index(y + reach, r, cell, ny)
+        span_x = ix1 - ix0 + 1
+        counts = span_x * (iy1 - iy0 + 1)
+        owner, offset = expand_ranges(np.zeros(m, dtype=np.int64), counts)
+        cell_id = (iy0[owner] + offset // span_x[owner]) * nx + ix0[owner] + offset % span_x[owner]
+        order = np.argsort(cell_id, kind="stable")
+        cell_id, owner = cell_id[order], owner[order]
+        starts = run_starts(cell_id)
+        sizes = run_sizes(starts, len(cell_id))
+        run_end = np.repeat(starts + sizes, sizes)
+        position = np.arange(len(cell_id))
+        # Each registration pairs with the later ones of its cell.
+        left, right = expand_ranges(position + 1, run_end - position - 1)
+        a, b = owner[left], owner[right]
+        keys = sorted_unique(np.minimum(a, b) * m + np.maximum(a, b))
+        return keys // m, keys % m
+
+    def _wall_contacts(self, kept: np.ndarray) -> list[tuple[int, str]]:
+        """(local index, wall) for every wall each kept disk reaches, exactly, by disk."""
+        m = len(kept)
+        if m == 0:
+            return []
+        r, X, Y = self.robot_radius, self.Xmax, self.Ymax
+        x, y, ro = kept[:, 0], kept[:, 1], kept[:, 2]
+        terms = np.zeros((4, m, 5))
+        # left: x - r_o - 2r <= 0; right: x + r_o + 2r - Xmax >= 0; bottom and top alike.
+        for row, (coordinate, sign, size) in enumerate(((x, -1.0, 0.0), (x, 1.0, X), (y, -1.0, 0.0), (y, 1.0, Y))):
+            terms[row, :, 0] = coordinate
+            terms[row, :, 1] = sign * ro
+            terms[row, :, 2] = sign * r
+            terms[row, :, 3] = sign * r
+            terms[row, :, 4] = -size
+        sign = exact_sum_sign(terms.reshape(4 * m, 5)).reshape(4, m)
+        reaches = np.stack((sign[0] <= 0, sign[1] >= 0, sign[2] <= 0, sign[3] >= 0))
+        disk, wall = np.nonzero(reaches.T)
+        return [(i, WALLS[w]) for i, w in zip(disk.tolist(), wall.tolist())]
+
+    def _build_forest(self, m: int, edges: list) -> None:
+        """The 2-core, a breadth-first spanning forest of it (rooted at OUT first) and the
+        pieces of every core edge's embedding, ready for queries."""
+        adjacency: list[list[tuple[int, int]]] = [[] for _ in range(m + 1)]
+        for e, (u, v, _) in enumerate(edges):
+            adjacency[u].append((v, e))
+            adjacency[v].append((u, e))
+        degree = [len(a) for a in adjacency]
+        removed = [False] * (m + 1)
+        stack = [v for v in range(m + 1) if degree[v] <= 1]
+        while stack:
+            v = stack.pop()
+            if removed[v]:
+                continue
+            removed[v] = True
+            for w, _ in adjacency[v]:
+                if not removed[w]:
+                    degree[w] -= 1
+                    if degree[w] <= 1:
+                        stack.append(w)
+        core = [v for v in range(m + 1) if not removed[v]]
+        # Local numbering of the core: nodes 0..len(core)-1, edges 0..len(core edges)-1.
+        local = {v: k for k, v in enumerate(core)}
+        core_edges = [e for e, (u, v, _) in enumerate(edges) if not removed[u] and not removed[v]]
+        edge_local = {e: k for k, e in enumerate(core_edges)}
+        self._core_nodes = core
+        self._core_edges = core_edges
+        self._edge_ends = [(local[edges[e][0]], local[edges[e][1]]) for e in core_edges]
+        count = len(core)
+        parent = [-1] * count
+        parent_edge = [-1] * count
+        depth = [0] * count
+        seen = [False] * count
+        steps = []  # (node, parent, edge, +1 if the edge runs parent -> node else -1), BFS order
+        tree = [False] * len(core_edges)
+        roots = ([local[m]] if m in local else []) + list(range(count))
+        for root in roots:
+            if seen[root]:
+                continue
+            seen[root] = True
+            queue = [root]
+            for u in queue:
+                for w, e in adjacency[core[u]]:
+                    if e not in edge_local:
+                        continue
+                    w = local[w]
+                    if not seen[w]:
+                        seen[w] = True
+                        k = edge_local[e]
+                        parent[w], parent_edge[w], depth[w] = u, k, depth[u] + 1
+                        tree[k] = True
+                        steps.append((w, u, k, 1 if self._edge_ends[k][0] == u else -1))
+                        queue.append(w)
+        self._parent, self._parent_edge, self._depth, self._steps = parent, parent_edge, depth, steps
+        self._non_tree = [k for k in range(len(core_edges)) if not tree[k]]
+        self._node_xy = [self._centres[v] if v < m else (self.far_box[0], self.far_box[1]) for v in core]
+        self._pieces = [self._embedding(*edges[e]) for e in core_edges]
+        self._vectorised = len(core_edges) > self.VECTOR_QUERY_LIMIT
+        if self._vectorised:
+            flat = [(k,) + piece for k, pieces in enumerate(self._pieces) for piece in pieces]
+            columns = np.array(flat, dtype=float).reshape(-1, 5)
+            self._piece_edge = columns[:, 0].astype(np.int64)
+            self._piece_ax, self._piece_ay, self._piece_bx, self._piece_by = (np.ascontiguousarray(columns[:, c]) for c in range(1, 5))
+            self._node_x = np.array([xy[0] for xy in self._node_xy])
+            self._node_y = np.array([xy[1] for xy in self._node_xy])
+            ends = np.array(self._edge_ends, dtype=np.int64).reshape(-1, 2)
+            self._edge_u, self._edge_v = ends[:, 0], ends[:, 1]
+
+    def _embedding(self, u: int, v: int, wall: str | None) -> list[tuple[float, float, float, float]]:
+        """The straight pieces (ax, ay, bx, by) of an edge's embedding, from u to v."""
+        if wall is None:
+            return [self._centres[u] + self._centres[v]]
+        x_low, y_low, x_high, y_high = self.far_box
+        x, y = self._centres[u]
+        far = _far_point(x, y, wall, self.far_box)
+        hub = (x_low, y_low)
+        # Along the far lines to the hub: left and bottom lead there, right and top turn once.
+        route = {"left": [far, hub], "bottom": [far, hub], "right": [far, (x_high, y_low), hub], "top": [far, (x_low, y_high), hub]}[wall]
+        points = [(x, y)] + route
+        return [a + b for a, b in zip(points, points[1:])]
+
+    # ------------------------------------------------------------------ queries
+    def _wraps(self, px: float, py: float) -> list[int]:
+        """Per core edge u -> v: (swept angle of its embedding seen from p - (theta_v -
+        theta_u)) / 2 pi, an integer; theta is each node's direction from p. The sum over a
+        closed walk is its winding number about p (the thetas telescope)."""
+        if self._vectorised:
+            theta = np.arctan2(self._node_y - py, self._node_x - px)
+            swept = _swept_angles(self._piece_ax, self._piece_ay, self._piece_bx, self._piece_by, px, py)
+            total = np.bincount(self._piece_edge, weights=swept, minlength=len(self._core_edges))
+            return np.rint((total - theta[self._edge_v] + theta[self._edge_u]) / _TWO_PI).astype(np.int64).tolist()
+        theta = [math.atan2(y - py, x - px) for x, y in self._node_xy]
+        wraps = []
+        for (u, v), pieces in zip(self._edge_ends, self._pieces):
+            total = 0.0
+            for ax, ay, bx, by in pieces:
+                total += _swept_angle(ax, ay, bx, by, px, py)
+            wraps.append(round((total - theta[v] + theta[u]) / _TWO_PI))
+        return wraps
+
+    def barrier(self, start: Sequence[float], goal: Sequence[float]) -> BarrierCertificate | None:
+        """A closed barrier separating two free positions, or None when none exists (they
+        are connected in the free space).
+
+        Args:
+            start, goal: (x, y) (further entries ignored), already checked: in the box and
+                collision-free (:func:`validation.configuration`).
+
+        Returns:
+            A :class:`BarrierCertificate` whose chain is a simple cycle of the graph (found
+            from the spanning forest's paths: short, not necessarily shortest), or None.
+        """
+        if not self._non_tree:
+            return None  # the graph has no cycle
+        sx, sy, gx, gy = float(start[0]), float(start[1]), float(goal[0]), float(goal[1])
+        if sx == gx and sy == gy:
+            return None
+        difference = [g - i for i, g in zip(self._wraps(sx, sy), self._wraps(gx, gy))]
+        # Potentials along the forest: a non-tree edge closing a cycle of non-zero total
+        # separates (the total is winding about qG minus winding about qI).
+        potential = [0] * len(self._core_nodes)
+        for node, parent, edge, direction in self._steps:
+            potential[node] = potential[parent] + direction * difference[edge]
+        best = None
+        for k in self._non_tree:
+            u, v = self._edge_ends[k]
+            if potential[u] + difference[k] != potential[v]:
+                length = self._depth[u] + self._depth[v]
+                if best is None or length < best[0]:
+                    best = (length, k)
+        if best is None:
+            return None
+        return self._certificate(best[1], (sx, sy), (gx, gy))
+
+    def _cycle(self, k: int) -> tuple[list[int], list[int]]:
+        """The cycle of non-tree edge k: (nodes, edges), edges[i] joining nodes[i] and
+        nodes[i + 1] (cyclically); local core numbering."""
+        u, v = self._edge_ends[k]
+        up_u, up_v = [u], [v]
+        while self._depth[up_u[-1]] > self._depth[up_v[-1]]:
+            up_u.append(self._parent[up_u[-1]])
+        while self._depth[up_v[-1]] > self._depth[up_u[-1]]:
+            up_v.append(self._parent[up_v[-1]])
+        while up_u[-1] != up_v[-1]:
+            up_u.append(self._parent[up_u[-1]])
+            up_v.append(self._parent[up_v[-1]])
+        # lca -> ... -> u (down the tree), edge k, v -> ... -> (child of lca) up the tree.
+        nodes = up_u[::-1] + up_v[:-1]
+        edges = [self._parent_edge[w] for w in up_u[-2::-1]] + [k] + [self._parent_edge[w] for w in up_v[:-1]]
+        return nodes, edges
+
+    def _certificate(self, k: int, start: tuple[float, float], goal: tuple[float, float]) -> BarrierCertificate:
+        """The certificate of the separating cycle closed by non-tree edge k."""
+        nodes, edges = self._cycle(k)
+        out_node = len(self._core_nodes) - 1 if self._core_nodes[-1] == self._out else -1
+        items: list[Any] = []
+        routes: list[list[str]] = [[]]
+        for position, node in enumerate(nodes):
+            if node != out_node:
+                items.append(int(self.obstacle_index[self._core_nodes[node]]))
+                continue
+            entering = self._edges[self._core_edges[edges[position - 1]]][2]
+            leaving = self._edges[self._core_edges[edges[position]]][2]
+            items.append(None)  # where the walls go
+            routes = _wall_routes(entering, leaving)
+        best = None
+        for route in routes:
+            chain = []
+            for item in items:
+                chain.extend(route if item is None else [item])
+            polygon = chain_polygon(chain, self.obstacles, self.far_box)
+            winding = (_polygon_winding(polygon, *start), _polygon_winding(polygon, *goal))
+            key = (abs(winding[0]) + abs(winding[1]), len(chain))
+            if winding[0] != winding[1] and (best is None or key < best[0]):
+                best = (key, chain, winding)
+        if best is None:
+            raise RuntimeError("barrier: the separating cycle's polygon winds alike around qI and qG (a bug)")
+        _, chain, winding = best
+        around = "qG" if abs(winding[1]) >= abs(winding[0]) else "qI"
+        if winding[0 if around == "qI" else 1] < 0:
+            chain = chain[::-1]
+            winding = (-winding[0], -winding[1])
+        # Walls last: start just after them (they form one run, OUT being visited once).
+        walls = [i for i, item in enumerate(chain) if isinstance(item, str)]
+        if walls:
+            first = next(i for i in range(len(chain)) if isinstance(chain[i - 1], str) and not isinstance(chain[i], str))
+        else:
+            first = min(range(len(chain)), key=lambda i: chain[i])
+        chain = chain[first:] + chain[:first]
+        return BarrierCertificate(chain, around, winding, self.far_box, chain_polygon(chain, self.obstacles, self.far_box))
+
+
+def _wall_routes(entering: str, leaving: str) -> list[list[str]]:
+    """The routes round the outside of the box from wall ``entering`` to wall ``leaving``:
+    counter-clockwise and clockwise (and straight along the far line for one wall)."""
+    forward = list(_CCW)
+    backward = forward[::-1]
+    routes = []
+    for order in (forward, backward):
+        start = order.index(entering)
+        walk = [entering]
+        while True:
+            walk.append(order[(start + len(walk)) % 4])
+            if walk[-1] == leaving:
+                break
+        routes.append(walk)
+    if entering == leaving:
+        routes.insert(0, [entering])
+    return routes
+
+
+# ------------------------------------------------------------------------ one call
+def find_barrier(
+    robot_radius: float,
+    Xmax: float,
+    Ymax: float,
+    circular_obstacles: Sequence[Any],
+    qI: Sequence[float],
+    qG: Sequence[float],
+) -> BarrierCertificate | None:
+    """The proof that no path exists from qI to qG, or None when a path exists.
+
+    Args:
+        robot_radius, Xmax, Ymax: the disk robot's radius and the workspace [0, Xmax] x
+            [0, Ymax], as for :class:`midterm.CircularMobileRobotPathPlanning`.
+        circular_obstacles: ``(x, y, r)`` tuples or objects with ``.x .y .r``.
+        qI, qG: ``(x, y)`` or ``(x, y, theta)``, in the box and collision-free.
+
+    Returns:
+        A :class:`BarrierCertificate` (a closed chain of obstacles and walls that winds
+        around one point differently than around the other) when qI and qG lie in
+        different components of the free positions, else None.
+
+    Raises:
+        TypeError, ValueError: bad input, with the planner's messages (qI or qG in
+            collision names the obstacle).
+    """
+    r, X, Y = workspace(robot_radius, Xmax, Ymax)
+    obstacles = parse_circular_obstacles(circular_obstacles)
+    collision = DiskObstacleSet.from_obstacles(obstacles, r, X, Y).colliding_obstacle
+    start = configuration(qI, "qI", r, X, Y, obstacles, collision)
+    goal = configuration(qG, "qG", r, X, Y, obstacles, collision)
+    return ContactGraph(r, X, Y, obstacles).barrier(start, goal)
