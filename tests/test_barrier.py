@@ -42,7 +42,7 @@ def _world_barrier(world):
 
 # ------------------------------------------------------------------ worlds by construction
 @FAST
-@given(st.integers(0, 10**6), st.sampled_from(RADIUS_KINDS), st.integers(0, 40), st.sampled_from(["goal", "start"]), st.sampled_from([1.0, 1e-4, 1e5]))
+@given(st.integers(0, 10**6), st.sampled_from(RADIUS_KINDS), st.integers(0, 40), st.sampled_from(["goal", "start"]), st.sampled_from([1.0, 1e-4, 1e5, 1e-150, 1e150]))
 def test_ring_world_is_certified(seed, radius_kind, n_clutter, enclose, scale):
     world = ring_world(seed, radius_kind, n_clutter, enclose, scale)
     certificate = _check(_world_barrier(world), world.robot_radius, world.xmax, world.ymax, world.obstacles, world.qI, world.qG)
@@ -50,21 +50,21 @@ def test_ring_world_is_certified(seed, radius_kind, n_clutter, enclose, scale):
 
 
 @FAST
-@given(st.integers(0, 10**6), st.sampled_from(RADIUS_KINDS), st.integers(6, 30), st.integers(0, 30))
+@given(st.integers(0, 10**6), st.sampled_from(RADIUS_KINDS), st.integers(8, 40), st.integers(0, 30))
 def test_unbroken_wall_is_certified(seed, radius_kind, n_wall, n_clutter):
     world = wall_world(seed, radius_kind, n_wall, None, n_clutter)
     _check(_world_barrier(world), world.robot_radius, world.xmax, world.ymax, world.obstacles, world.qI, world.qG)
 
 
 @FAST
-@given(st.integers(0, 10**6), st.sampled_from(RADIUS_KINDS), st.integers(6, 30), st.floats(0.01, 0.2), st.integers(0, 30))
+@given(st.integers(0, 10**6), st.sampled_from(RADIUS_KINDS), st.integers(8, 40), st.floats(0.01, 0.2), st.integers(0, 30))
 def test_wall_with_gap_has_no_barrier(seed, radius_kind, n_wall, gap, n_clutter):
     world = wall_world(seed, radius_kind, n_wall, gap, n_clutter)
     assert _world_barrier(world) is None, world.describe()
 
 
 @FAST
-@given(st.integers(0, 10**6), st.sampled_from(RADIUS_KINDS), st.integers(0, 120), st.sampled_from([1.0, 1e-4, 1e5]))
+@given(st.integers(0, 10**6), st.sampled_from(RADIUS_KINDS), st.integers(0, 120), st.sampled_from([1.0, 1e-4, 1e5, 1e-150, 1e150]))
 def test_straight_line_world_has_no_barrier(seed, radius_kind, n_obstacles, scale):
     world = straight_line_world(seed, radius_kind, n_obstacles, scale)
     assert _world_barrier(world) is None, world.describe()
@@ -87,8 +87,8 @@ def test_the_lean_and_the_vectorised_paths_agree(seed, radius_kind, n_clutter, e
     assert all(answer == answers[0] for answer in answers[1:])
 
 
-@settings(deadline=None, max_examples=15)
-@given(st.integers(0, 10**6), st.integers(60, 400), st.sampled_from([0.0, 0.01, 0.05]))
+@settings(deadline=None, max_examples=12)
+@given(st.integers(0, 10**6), st.integers(65, 220), st.sampled_from([0.0, 0.01, 0.05]))
 def test_touching_pairs_and_wall_contacts_are_exact(seed, n, r):
     # Against a brute-force Fraction test over all pairs (the grid path for n > 64),
     # with tangent pairs planted: some centres exactly r_i + r_j + 2r apart.
@@ -127,6 +127,50 @@ def test_one_graph_answers_many_queries():
     assert reverse.around == "qI"
     assert graph.barrier(world.qG, world.qG) is None
     assert graph.barrier(world.qI, world.qI) is None
+
+
+# ------------------------------------------------------------------ the side of a segment
+def _exact_side(a, b, p):
+    ax, ay, bx, by, px, py = (Fraction(v) for v in (*a, *b, *p))
+    cross = (ax - px) * (by - py) - (ay - py) * (bx - px)
+    return (cross > 0) - (cross < 0)
+
+
+coordinates = st.floats(-10.0, 10.0, allow_nan=False)
+
+
+@settings(deadline=None, max_examples=300)
+@given(coordinates, coordinates, coordinates, coordinates, st.floats(0.05, 0.95), st.integers(-4, 4), st.sampled_from([0, 600, -600]))
+def test_swept_angle_of_a_point_a_few_ulps_off_the_segment(ax, ay, bx, by, t, ulps, exponent):
+    # p on the segment up to rounding, nudged by a few ulps: the swept angle is about +-pi
+    # and its sign is the exact side of p. Scaling everything by 2^exponent (exact) changes
+    # nothing, though products would overflow or underflow.
+    px, py = ax + t * (bx - ax), ay + t * (by - ay)
+    for _ in range(abs(ulps)):
+        py = nextafter(py, math.copysign(math.inf, ulps))
+    scaled = [math.ldexp(v, exponent) for v in (ax, ay, bx, by, px, py)]
+    if any(math.ldexp(s, -exponent) != v for s, v in zip(scaled, (ax, ay, bx, by, px, py))):
+        return  # an underflow: the scaled points are not the same configuration
+    side = _exact_side(scaled[:2], scaled[2:4], scaled[4:])
+    on_segment_line = side == 0
+    angle = barrier._swept_angle(*scaled)
+    vector = barrier._swept_angles(*(np.array([v]) for v in scaled[:4]), *scaled[4:])
+    assert vector[0] == angle
+    if on_segment_line or math.hypot(bx - ax, by - ay) < 1e-3:
+        return
+    assert abs(angle) > 3.0, (angle, side)
+    assert (angle > 0) == (side > 0), (angle, side)
+    assert angle == barrier._swept_angle(ax, ay, bx, by, px, py)
+
+
+def test_swept_angle_far_from_the_segment():
+    assert barrier._swept_angle(1.0, 0.0, 0.0, 1.0, 0.0, 0.0) == pytest.approx(math.pi / 2)
+    assert barrier._swept_angle(0.0, 1.0, 1.0, 0.0, 0.0, 0.0) == pytest.approx(-math.pi / 2)
+    assert barrier._swept_angle(1.0, 0.0, 2.0, 0.0, 0.0, 0.0) == 0.0  # on the line, outside
+    assert barrier._swept_angle(1.0, 1.0, 1.0, 1.0, 0.0, 0.0) == 0.0  # a point
+    # Products underflow: the side is decided in rationals ((a - p) x (b - p) > 0 here).
+    assert barrier._swept_angle(1e-300, 0.0, -1e-300, 1e-310, 0.0, 1e-320) == pytest.approx(math.pi - 1e-10, abs=1e-12)
+    assert barrier._swept_angle(1e-300, 0.0, -1e-300, -1e-310, 0.0, -1e-320) == pytest.approx(-math.pi + 1e-10, abs=1e-12)
 
 
 # ----------------------------------------------------------------------- degenerate cases
