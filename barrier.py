@@ -285,18 +285,17 @@ class ContactGraph:
             len(kept) and float(np.abs(kept[:, :2]).max()) > _LARGEST_COORDINATE
         ):
             raise ValueError(f"the barrier constructions need coordinates below {_LARGEST_COORDINATE:g} in magnitude")
-        self._centres = [(float(x), float(y)) for x, y in kept[:, :2].tolist()]
         m = len(kept)
-        self._out = m  # the node OUT
         first, second = self._touching_pairs(kept)
-        walls = self._wall_contacts(kept)
+        wall_disk, wall_code = self._wall_contacts(kept)
         self.touching = np.stack((self.obstacle_index[first], self.obstacle_index[second]), axis=1).reshape(-1, 2)
-        self.wall_contacts = [(int(self.obstacle_index[i]), wall) for i, wall in walls]
-        # Edges as (u, v, wall or None), u -> v the direction of the embedding.
-        edges = [(i, j, None) for i, j in zip(first.tolist(), second.tolist())]
-        edges += [(i, m, wall) for i, wall in walls]
-        self._edges = edges
-        self._build_forest(m, edges)
+        self.wall_contacts = [(int(self.obstacle_index[i]), WALLS[w]) for i, w in zip(wall_disk.tolist(), wall_code.tolist())]
+        # Edges u -> v (the direction of their embedding): the touching pairs, then one
+        # edge disk -> OUT (node m) per wall contact; wall code -1 for a pair.
+        edge_u = np.concatenate((first, wall_disk))
+        edge_v = np.concatenate((second, np.full(len(wall_disk), m, dtype=np.int64)))
+        edge_wall = np.concatenate((np.full(len(first), -1, dtype=np.int64), wall_code))
+        self._build_forest(kept, edge_u, edge_v, edge_wall)
 
     # ------------------------------------------------------------ construction
     def _disks_meeting_box(self, obstacles: np.ndarray) -> np.ndarray:
@@ -304,10 +303,9 @@ class ContactGraph:
         r, X, Y = self.robot_radius, self.Xmax, self.Ymax
         x, y, radius = obstacles[:, 0], obstacles[:, 1], obstacles[:, 2] + r
         with np.errstate(over="ignore", invalid="ignore"):
-            gap_x = np.maximum(np.maximum(r - x, x - (X - r)), 0.0)
-            gap_y = np.maximum(np.maximum(r - y, y - (Y - r)), 0.0)
-            slack = 1e-9 * (radius + np.abs(x) + np.abs(y) + X + Y)
-            misses = np.hypot(gap_x, gap_y) > radius + slack
+            # Distance from the centre to B (0 inside), against R with room for rounding.
+            gap = np.hypot(np.maximum(np.abs(x - 0.5 * X) - (0.5 * X - r), 0.0), np.maximum(np.abs(y - 0.5 * Y) - (0.5 * Y - r), 0.0))
+            misses = gap > radius + 1e-9 * (radius + np.abs(x) + np.abs(y) + (X + Y))
         return (~misses).nonzero()[0]
 
     def _touching_pairs(self, kept: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -317,7 +315,7 @@ class ContactGraph:
             empty = np.empty(0, dtype=np.int64)
             return empty, empty
         if m <= self.ALL_PAIRS_LIMIT:
-            first, second = np.triu_indices(m, 1)
+            first, second = _all_pairs(m)
         else:
             first, second = self._grid_candidates(kept)
         r = self.robot_radius
@@ -362,120 +360,157 @@ class ContactGraph:
         keys = sorted_unique(np.minimum(a, b) * m + np.maximum(a, b))
         return keys // m, keys % m
 
-    def _wall_contacts(self, kept: np.ndarray) -> list[tuple[int, str]]:
-        """(local index, wall) for every wall each kept disk reaches, exactly, by disk."""
+    def _wall_contacts(self, kept: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(local disk index, wall code into WALLS) for every wall each kept disk reaches,
+        exactly; sorted by disk, then wall."""
         m = len(kept)
         if m == 0:
-            return []
-        r, X, Y = self.robot_radius, self.Xmax, self.Ymax
-        x, y, ro = kept[:, 0], kept[:, 1], kept[:, 2]
-        terms = np.zeros((4, m, 5))
-        # left: x - r_o - 2r <= 0; right: x + r_o + 2r - Xmax >= 0; bottom and top alike.
-        for row, (coordinate, sign, size) in enumerate(((x, -1.0, 0.0), (x, 1.0, X), (y, -1.0, 0.0), (y, 1.0, Y))):
-            terms[row, :, 0] = coordinate
-            terms[row, :, 1] = sign * ro
-            terms[row, :, 2] = sign * r
-            terms[row, :, 3] = sign * r
-            terms[row, :, 4] = -size
-        sign = exact_sum_sign(terms.reshape(4 * m, 5)).reshape(4, m)
-        reaches = np.stack((sign[0] <= 0, sign[1] >= 0, sign[2] <= 0, sign[3] >= 0))
+            empty = np.empty(0, dtype=np.int64)
+            return empty, empty
+        r = self.robot_radius
+        # Rows left, right, bottom, top: x - r_o - r - r (<= 0 reaches), x + r_o + r + r -
+        # Xmax (>= 0 reaches), and alike in y.
+        side = np.array([[-1.0], [1.0], [-1.0], [1.0]])
+        terms = np.empty((4, m, 5))
+        terms[0:2, :, 0] = kept[:, 0]
+        terms[2:4, :, 0] = kept[:, 1]
+        terms[:, :, 1] = side * kept[:, 2]
+        terms[:, :, 2] = terms[:, :, 3] = side * r
+        terms[:, :, 4] = [[0.0], [-self.Xmax], [0.0], [-self.Ymax]]
+        reaches = exact_sum_sign(terms.reshape(4 * m, 5)).reshape(4, m) * side >= 0
         disk, wall = np.nonzero(reaches.T)
-        return [(i, WALLS[w]) for i, w in zip(disk.tolist(), wall.tolist())]
+        return disk.astype(np.int64), wall.astype(np.int64)
 
-    def _build_forest(self, m: int, edges: list) -> None:
+    def _build_forest(self, kept: np.ndarray, edge_u: np.ndarray, edge_v: np.ndarray, edge_wall: np.ndarray) -> None:
         """The 2-core, a breadth-first spanning forest of it (rooted at OUT first) and the
-        pieces of every core edge's embedding, ready for queries."""
-        adjacency: list[list[tuple[int, int]]] = [[] for _ in range(m + 1)]
-        for e, (u, v, _) in enumerate(edges):
-            adjacency[u].append((v, e))
-            adjacency[v].append((u, e))
-        degree = [len(a) for a in adjacency]
-        removed = [False] * (m + 1)
-        stack = [v for v in range(m + 1) if degree[v] <= 1]
-        while stack:
-            v = stack.pop()
-            if removed[v]:
-                continue
-            removed[v] = True
-            for w, _ in adjacency[v]:
-                if not removed[w]:
-                    degree[w] -= 1
-                    if degree[w] <= 1:
-                        stack.append(w)
-        core = [v for v in range(m + 1) if not removed[v]]
-        # Local numbering of the core: nodes 0..len(core)-1, edges 0..len(core edges)-1.
-        local = {v: k for k, v in enumerate(core)}
-        core_edges = [e for e, (u, v, _) in enumerate(edges) if not removed[u] and not removed[v]]
-        edge_local = {e: k for k, e in enumerate(core_edges)}
-        self._core_nodes = core
-        self._core_edges = core_edges
-        self._edge_ends = [(local[edges[e][0]], local[edges[e][1]]) for e in core_edges]
-        count = len(core)
-        parent = [-1] * count
-        parent_edge = [-1] * count
-        depth = [0] * count
-        seen = [False] * count
-        steps = []  # (node, parent, edge, +1 if the edge runs parent -> node else -1), BFS order
-        tree = [False] * len(core_edges)
-        roots = ([local[m]] if m in local else []) + list(range(count))
-        for root in roots:
+        pieces of every core edge's embedding, ready for queries. Plain Python lists for a
+        graph of at most VECTOR_QUERY_LIMIT edges, numpy arrays beyond (same results)."""
+        m = len(kept)
+        lean = len(edge_u) <= self.VECTOR_QUERY_LIMIT
+        if lean:
+            edge_u, edge_v, edge_wall = edge_u.tolist(), edge_v.tolist(), edge_wall.tolist()
+        removed = _peeled_trees(m + 1, *_adjacency(m + 1, edge_u, edge_v))
+        # The core, renumbered: nodes 0..count-1 (OUT, if in it, last), its edges u -> v.
+        if lean:
+            core_ids = [x for x in range(m + 1) if not removed[x]]
+            local = {x: k for k, x in enumerate(core_ids)}
+            core_edges = [e for e, (a, b) in enumerate(zip(edge_u, edge_v)) if not removed[a] and not removed[b]]
+            u = [local[edge_u[e]] for e in core_edges]
+            v = [local[edge_v[e]] for e in core_edges]
+            wall = [edge_wall[e] for e in core_edges]
+        else:
+            core = ~np.array(removed, dtype=bool)
+            in_core = core[edge_u] & core[edge_v]
+            local_array = np.cumsum(core) - 1
+            u, v, wall = local_array[edge_u[in_core]], local_array[edge_v[in_core]], edge_wall[in_core]
+            core_ids = core.nonzero()[0].tolist()
+        count, edges = len(core_ids), len(u)
+        self._core_ids = core_ids  # node (kept disk, or m for OUT) of each core node
+        self._out_local = count - 1 if count and core_ids[-1] == m else -1
+        self._edge_u, self._edge_v = u, v
+        self._edge_wall = [WALLS[w] if w >= 0 else None for w in (wall if lean else wall.tolist())]
+        # Breadth-first forest over the core's adjacency.
+        neighbour, incident, start = _adjacency(count, u, v)
+        parent, parent_edge, depth, seen = [-1] * count, [-1] * count, [0] * count, [False] * count
+        order: list[int] = []
+        for root in ([self._out_local] if self._out_local >= 0 else []) + list(range(count)):
             if seen[root]:
                 continue
             seen[root] = True
             queue = [root]
-            for u in queue:
-                for w, e in adjacency[core[u]]:
-                    if e not in edge_local:
-                        continue
-                    w = local[w]
+            for x in queue:
+                below = depth[x] + 1
+                for w, e in zip(neighbour[start[x] : start[x + 1]], incident[start[x] : start[x + 1]]):
                     if not seen[w]:
                         seen[w] = True
-                        k = edge_local[e]
-                        parent[w], parent_edge[w], depth[w] = u, k, depth[u] + 1
-                        tree[k] = True
-                        steps.append((w, u, k, 1 if self._edge_ends[k][0] == u else -1))
+                        parent[w], parent_edge[w], depth[w] = x, e, below
                         queue.append(w)
-        self._parent, self._parent_edge, self._depth, self._steps = parent, parent_edge, depth, steps
-        self._non_tree = [k for k in range(len(core_edges)) if not tree[k]]
-        self._node_xy = [self._centres[v] if v < m else (self.far_box[0], self.far_box[1]) for v in core]
-        self._pieces = [self._embedding(*edges[e]) for e in core_edges]
-        self._vectorised = len(core_edges) > self.VECTOR_QUERY_LIMIT
-        if self._vectorised:
-            flat = [(k,) + piece for k, pieces in enumerate(self._pieces) for piece in pieces]
-            columns = np.array(flat, dtype=float).reshape(-1, 5)
-            self._piece_edge = columns[:, 0].astype(np.int64)
-            self._piece_ax, self._piece_ay, self._piece_bx, self._piece_by = (np.ascontiguousarray(columns[:, c]) for c in range(1, 5))
-            self._node_x = np.array([xy[0] for xy in self._node_xy])
-            self._node_y = np.array([xy[1] for xy in self._node_xy])
-            ends = np.array(self._edge_ends, dtype=np.int64).reshape(-1, 2)
-            self._edge_u, self._edge_v = ends[:, 0], ends[:, 1]
+            order.extend(queue[1:])
+        self._parent, self._parent_edge, self._depth = parent, parent_edge, depth
+        # Potentials are set in BFS order: node = parent + sign * (the edge's weight), the
+        # sign +1 where the edge runs parent -> node.
+        self._step_node = order
+        self._step_parent = [parent[x] for x in order]
+        step_edge = [parent_edge[x] for x in order]
+        x_low, y_low = self.far_box[0], self.far_box[1]
+        if lean:
+            tree = [False] * edges
+            for e in step_edge:
+                tree[e] = True
+            self._non_tree = [e for e in range(edges) if not tree[e]]
+            self._non_tree_length = [depth[u[e]] + depth[v[e]] for e in self._non_tree]
+            self._lean_steps = [(x, p, e, 1 if u[e] == p else -1) for x, p, e in zip(order, self._step_parent, step_edge)]
+            self._lean_ends = list(zip(u, v))
+            self._lean_nodes = [(float(kept[x, 0]), float(kept[x, 1])) if x < m else (x_low, y_low) for x in core_ids]
+            self._lean_pieces = [self._lean_embedding(self._lean_nodes[a], self._lean_nodes[b], w) for a, b, w in zip(u, v, wall)]
+        else:
+            self._step_edge = np.array(step_edge, dtype=np.int64)
+            self._step_sign = np.where(u[self._step_edge] == np.array(self._step_parent, dtype=np.int64), 1, -1)
+            tree = np.zeros(edges, dtype=bool)
+            tree[self._step_edge] = True
+            self._non_tree = (~tree).nonzero()[0]
+            depth_array = np.array(depth, dtype=np.int64)
+            self._non_tree_length = depth_array[u[self._non_tree]] + depth_array[v[self._non_tree]]
+            # Node positions (OUT at the hub) and the straight pieces of each edge's embedding.
+            self._node_x = np.append(kept[:, 0], x_low)[core_ids]
+            self._node_y = np.append(kept[:, 1], y_low)[core_ids]
+            self._piece_edge, pieces = self._embedding_pieces(u, v, wall)
+            self._piece_ax, self._piece_ay, self._piece_bx, self._piece_by = pieces
+        self._vectorised = not lean
 
-    def _embedding(self, u: int, v: int, wall: str | None) -> list[tuple[float, float, float, float]]:
-        """The straight pieces (ax, ay, bx, by) of an edge's embedding, from u to v."""
-        if wall is None:
-            return [self._centres[u] + self._centres[v]]
+    def _lean_embedding(self, a: tuple[float, float], b: tuple[float, float], wall: int) -> list[tuple[float, float, float, float]]:
+        """:meth:`_embedding_pieces` of one edge a -> b in plain floats (b is the hub for a
+        wall edge), the pieces in the same order."""
+        if wall < 0:
+            return [a + b]
         x_low, y_low, x_high, y_high = self.far_box
-        x, y = self._centres[u]
-        far = _far_point(x, y, wall, self.far_box)
-        hub = (x_low, y_low)
-        # Along the far lines to the hub: left and bottom lead there, right and top turn once.
-        route = {"left": [far, hub], "bottom": [far, hub], "right": [far, (x_high, y_low), hub], "top": [far, (x_low, y_high), hub]}[wall]
-        points = [(x, y)] + route
-        return [a + b for a, b in zip(points, points[1:])]
+        far = _far_point(a[0], a[1], WALLS[wall], self.far_box)
+        if wall in (0, 2):  # left, bottom: straight to the hub
+            return [a + far, far + b]
+        turn = (x_high, y_low) if wall == 1 else (x_low, y_high)
+        return [a + far, far + turn, turn + b]
+
+    def _embedding_pieces(self, u: np.ndarray, v: np.ndarray, wall: np.ndarray) -> tuple[np.ndarray, tuple[np.ndarray, ...]]:
+        """The straight pieces a -> b of the core edges' embeddings: (edge of each piece,
+        (ax, ay, bx, by)).
+
+        A pair u -> v: the segment between the centres. A disk -> OUT via wall w: from the
+        centre perpendicular to w to its far line, then along the far lines to the hub,
+        the far bottom-left corner (left and bottom lead straight there; right turns at
+        the far bottom-right corner, top at the far top-left one).
+        """
+        x_low, y_low, x_high, y_high = self.far_box
+        nx, ny = self._node_x, self._node_y
+        pair = (wall < 0).nonzero()[0]
+        walled = (wall >= 0).nonzero()[0]
+        code = wall[walled]
+        cx, cy = nx[u[walled]], ny[u[walled]]
+        fx = np.where(code == 0, x_low, np.where(code == 1, x_high, cx))
+        fy = np.where(code == 2, y_low, np.where(code == 3, y_high, cy))
+        turning = (code == 1) | (code == 3)
+        tx = np.where(code == 1, x_high, x_low)  # where the route turns (the hub for left/bottom)
+        ty = np.where(code == 3, y_high, y_low)
+        turns = walled[turning]
+        edge = np.concatenate((pair, walled, walled, turns))
+        ax = np.concatenate((nx[u[pair]], cx, fx, tx[turning]))
+        ay = np.concatenate((ny[u[pair]], cy, fy, ty[turning]))
+        bx = np.concatenate((nx[v[pair]], fx, tx, np.full(len(turns), x_low)))
+        by = np.concatenate((ny[v[pair]], fy, ty, np.full(len(turns), y_low)))
+        return edge, (ax, ay, bx, by)
 
     # ------------------------------------------------------------------ queries
-    def _wraps(self, px: float, py: float) -> list[int]:
+    def _wraps(self, px: float, py: float) -> np.ndarray | list[int]:
         """Per core edge u -> v: (swept angle of its embedding seen from p - (theta_v -
         theta_u)) / 2 pi, an integer; theta is each node's direction from p. The sum over a
         closed walk is its winding number about p (the thetas telescope)."""
         if self._vectorised:
             theta = np.arctan2(self._node_y - py, self._node_x - px)
             swept = _swept_angles(self._piece_ax, self._piece_ay, self._piece_bx, self._piece_by, px, py)
-            total = np.bincount(self._piece_edge, weights=swept, minlength=len(self._core_edges))
-            return np.rint((total - theta[self._edge_v] + theta[self._edge_u]) / _TWO_PI).astype(np.int64).tolist()
-        theta = [math.atan2(y - py, x - px) for x, y in self._node_xy]
+            total = np.bincount(self._piece_edge, weights=swept, minlength=len(self._edge_u))
+            return np.rint((total - theta[self._edge_v] + theta[self._edge_u]) / _TWO_PI).astype(np.int64)
+        theta = [math.atan2(y - py, x - px) for x, y in self._lean_nodes]
         wraps = []
-        for (u, v), pieces in zip(self._edge_ends, self._pieces):
+        for (u, v), pieces in zip(self._lean_ends, self._lean_pieces):
             total = 0.0
             for ax, ay, bx, by in pieces:
                 total += _swept_angle(ax, ay, bx, by, px, py)
@@ -491,35 +526,45 @@ class ContactGraph:
                 collision-free (:func:`validation.configuration`).
 
         Returns:
-            A :class:`BarrierCertificate` whose chain is a simple cycle of the graph (found
-            from the spanning forest's paths: short, not necessarily shortest), or None.
+            A :class:`BarrierCertificate` whose chain is a simple cycle of the graph (a
+            non-tree edge and the forest's paths: short, not necessarily shortest), or None.
         """
-        if not self._non_tree:
+        if not len(self._non_tree):
             return None  # the graph has no cycle
         sx, sy, gx, gy = float(start[0]), float(start[1]), float(goal[0]), float(goal[1])
         if sx == gx and sy == gy:
             return None
-        difference = [g - i for i, g in zip(self._wraps(sx, sy), self._wraps(gx, gy))]
-        # Potentials along the forest: a non-tree edge closing a cycle of non-zero total
-        # separates (the total is winding about qG minus winding about qI).
-        potential = [0] * len(self._core_nodes)
-        for node, parent, edge, direction in self._steps:
-            potential[node] = potential[parent] + direction * difference[edge]
-        best = None
-        for k in self._non_tree:
-            u, v = self._edge_ends[k]
-            if potential[u] + difference[k] != potential[v]:
-                length = self._depth[u] + self._depth[v]
-                if best is None or length < best[0]:
-                    best = (length, k)
-        if best is None:
-            return None
-        return self._certificate(best[1], (sx, sy), (gx, gy))
+        # The weight of each edge, winding about qG minus winding about qI, summed from the
+        # roots along the forest into potentials: a non-tree edge closing a cycle of
+        # non-zero weight separates.
+        potential = [0] * len(self._core_ids)
+        if self._vectorised:
+            difference = self._wraps(gx, gy) - self._wraps(sx, sy)
+            for node, parent, weight in zip(self._step_node, self._step_parent, (difference[self._step_edge] * self._step_sign).tolist()):
+                potential[node] = potential[parent] + weight
+            potential = np.array(potential, dtype=np.int64)
+            nt = self._non_tree
+            closing = (potential[self._edge_u[nt]] + difference[nt] != potential[self._edge_v[nt]]).nonzero()[0]
+            if not len(closing):
+                return None
+            best = int(nt[closing[np.argmin(self._non_tree_length[closing])]])
+        else:
+            difference = [g - i for i, g in zip(self._wraps(sx, sy), self._wraps(gx, gy))]
+            for node, parent, edge, sign in self._lean_steps:
+                potential[node] = potential[parent] + sign * difference[edge]
+            best, shortest = -1, -1
+            for k, length in zip(self._non_tree, self._non_tree_length):
+                u, v = self._lean_ends[k]
+                if potential[u] + difference[k] != potential[v] and (best < 0 or length < shortest):
+                    best, shortest = k, length
+            if best < 0:
+                return None
+        return self._certificate(best, (sx, sy), (gx, gy))
 
     def _cycle(self, k: int) -> tuple[list[int], list[int]]:
         """The cycle of non-tree edge k: (nodes, edges), edges[i] joining nodes[i] and
         nodes[i + 1] (cyclically); local core numbering."""
-        u, v = self._edge_ends[k]
+        u, v = int(self._edge_u[k]), int(self._edge_v[k])
         up_u, up_v = [u], [v]
         while self._depth[up_u[-1]] > self._depth[up_v[-1]]:
             up_u.append(self._parent[up_u[-1]])
@@ -536,15 +581,14 @@ class ContactGraph:
     def _certificate(self, k: int, start: tuple[float, float], goal: tuple[float, float]) -> BarrierCertificate:
         """The certificate of the separating cycle closed by non-tree edge k."""
         nodes, edges = self._cycle(k)
-        out_node = len(self._core_nodes) - 1 if self._core_nodes[-1] == self._out else -1
         items: list[Any] = []
         routes: list[list[str]] = [[]]
         for position, node in enumerate(nodes):
-            if node != out_node:
-                items.append(int(self.obstacle_index[self._core_nodes[node]]))
+            if node != self._out_local:
+                items.append(int(self.obstacle_index[self._core_ids[node]]))
                 continue
-            entering = self._edges[self._core_edges[edges[position - 1]]][2]
-            leaving = self._edges[self._core_edges[edges[position]]][2]
+            entering = self._edge_wall[edges[position - 1]]
+            leaving = self._edge_wall[edges[position]]
             items.append(None)  # where the walls go
             routes = _wall_routes(entering, leaving)
         best = None
@@ -572,6 +616,57 @@ class ContactGraph:
             first = min(range(len(chain)), key=lambda i: chain[i])
         chain = chain[first:] + chain[:first]
         return BarrierCertificate(chain, around, winding, self.far_box, chain_polygon(chain, self.obstacles, self.far_box))
+
+
+_PAIRS: dict[int, tuple[np.ndarray, np.ndarray]] = {}
+
+
+def _all_pairs(m: int) -> tuple[np.ndarray, np.ndarray]:
+    """``np.triu_indices(m, 1)``, kept per m (it costs more than the small tests it feeds)."""
+    if m not in _PAIRS:
+        _PAIRS[m] = tuple(index.astype(np.int64) for index in np.triu_indices(m, 1))
+    return _PAIRS[m]
+
+
+def _adjacency(count: int, u: Sequence[int], v: Sequence[int]) -> tuple[list[int], list[int], list[int]]:
+    """CSR adjacency lists of an undirected multigraph with edges u[e] - v[e] (lists, or
+    numpy arrays for many edges): (neighbour, edge) of node x at positions start[x] ..
+    start[x + 1] - 1, in the order of e (u-ends first)."""
+    if isinstance(u, list):
+        ends = u + v
+        order = sorted(range(len(ends)), key=ends.__getitem__)
+        others = v + u
+        starts = [0] * (count + 1)
+        for x in ends:
+            starts[x + 1] += 1
+        for x in range(count):
+            starts[x + 1] += starts[x]
+        return [others[k] for k in order], [k % len(u) for k in order], starts
+    ends = np.concatenate((u, v))
+    order = np.argsort(ends, kind="stable")
+    neighbour = np.concatenate((v, u))[order]
+    incident = order % max(len(u), 1)
+    start = np.searchsorted(ends[order], np.arange(count + 1))
+    return neighbour.tolist(), incident.tolist(), start.tolist()
+
+
+def _peeled_trees(count: int, neighbour: list[int], incident: list[int], start: list[int]) -> list[bool]:
+    """Which nodes are not in the 2-core: peeled off as trees by repeatedly removing nodes of
+    degree < 2 (parallel edges count twice). The 2-core holds every cycle."""
+    degree = [start[x + 1] - start[x] for x in range(count)]
+    removed = [False] * count
+    stack = [x for x in range(count) if degree[x] <= 1]
+    while stack:
+        x = stack.pop()
+        if removed[x]:
+            continue
+        removed[x] = True
+        for w in neighbour[start[x] : start[x + 1]]:
+            if not removed[w]:
+                degree[w] -= 1
+                if degree[w] == 1:
+                    stack.append(w)
+    return removed
 
 
 def _wall_routes(entering: str, leaving: str) -> list[list[str]]:
