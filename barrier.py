@@ -38,6 +38,8 @@ WALLS = ("left", "right", "bottom", "top")
 #: the walls counter-clockwise round the box: a route outside it passes them in this order
 _CCW = ("bottom", "right", "top", "left")
 _TWO_PI = 2.0 * math.pi
+#: per wall of WALLS, the sign that turns "reaches" into ">= 0" (column, for broadcasting)
+_WALL_SIDE = np.array([[-1.0], [1.0], [-1.0], [1.0]])
 #: relative rounding bound of the float side test (a cross product of two differences)
 _SIDE_FILTER = 1e-14
 #: coordinates beyond this (after dropping disks that miss the box) could overflow differences
@@ -262,12 +264,11 @@ class ContactGraph:
 
     Attributes:
         obstacle_index: (m,) int array, the caller's index of each node's disk.
-        touching: (k, 2) int array, pairs (i, j), i < j, of caller's indices that touch.
-        wall_contacts: list of (caller's index, wall name) for each disk-wall contact.
+        touching, wall_contacts: the contacts (properties, see there).
         far_box: ``(x_low, y_low, x_high, y_high)`` = (-M, -M, Xmax + M, Ymax + M).
     """
 
-    #: at most this many disks: every pair is tested in one vectorised call
+    #: at most this many disks: every pair is culled in one vectorised call (else a grid)
     ALL_PAIRS_LIMIT = 64
     #: more 2-core edges than this: a query computes its angles in numpy, else in floats
     VECTOR_QUERY_LIMIT = 40
@@ -288,14 +289,25 @@ class ContactGraph:
         m = len(kept)
         first, second = self._touching_pairs(kept)
         wall_disk, wall_code = self._wall_contacts(kept)
-        self.touching = np.stack((self.obstacle_index[first], self.obstacle_index[second]), axis=1).reshape(-1, 2)
-        self.wall_contacts = [(int(self.obstacle_index[i]), WALLS[w]) for i, w in zip(wall_disk.tolist(), wall_code.tolist())]
+        self._contacts = (first, second, wall_disk, wall_code)  # for the properties below
         # Edges u -> v (the direction of their embedding): the touching pairs, then one
         # edge disk -> OUT (node m) per wall contact; wall code -1 for a pair.
         edge_u = np.concatenate((first, wall_disk))
         edge_v = np.concatenate((second, np.full(len(wall_disk), m, dtype=np.int64)))
         edge_wall = np.concatenate((np.full(len(first), -1, dtype=np.int64), wall_code))
         self._build_forest(kept, edge_u, edge_v, edge_wall)
+
+    @property
+    def touching(self) -> np.ndarray:
+        """(k, 2) int array: the pairs (i, j), i < j, of caller's indices that touch."""
+        first, second = self._contacts[:2]
+        return np.stack((self.obstacle_index[first], self.obstacle_index[second]), axis=1).reshape(-1, 2)
+
+    @property
+    def wall_contacts(self) -> list[tuple[int, str]]:
+        """(caller's index, wall name) of every disk-wall contact."""
+        disk, code = self._contacts[2:]
+        return [(int(self.obstacle_index[i]), WALLS[w]) for i, w in zip(disk.tolist(), code.tolist())]
 
     # ------------------------------------------------------------ construction
     def _disks_meeting_box(self, obstacles: np.ndarray) -> np.ndarray:
@@ -314,11 +326,19 @@ class ContactGraph:
         if m < 2:
             empty = np.empty(0, dtype=np.int64)
             return empty, empty
+        r = self.robot_radius
         if m <= self.ALL_PAIRS_LIMIT:
-            first, second = _all_pairs(m)
+            # Every pair at once, culled in floats with room for rounding (1e-9, far above
+            # it): the exact test below sees only the pairs that may touch.
+            x, y, radius = kept[:, 0], kept[:, 1], kept[:, 2] + r
+            dx, dy, reach = x[:, None] - x, y[:, None] - y, radius[:, None] + radius
+            with np.errstate(over="ignore", invalid="ignore"):
+                near = dx * dx + dy * dy <= reach * reach * (1.0 + 1e-9) + 1e-300
+            first, second = near.nonzero()
+            upper = first < second  # (np.triu costs more)
+            first, second = first[upper], second[upper]
         else:
             first, second = self._grid_candidates(kept)
-        r = self.robot_radius
         terms = np.empty((len(first), 4))
         terms[:, 0] = kept[first, 2]
         terms[:, 1] = kept[second, 2]
@@ -370,7 +390,7 @@ class ContactGraph:
         r = self.robot_radius
         # Rows left, right, bottom, top: x - r_o - r - r (<= 0 reaches), x + r_o + r + r -
         # Xmax (>= 0 reaches), and alike in y.
-        side = np.array([[-1.0], [1.0], [-1.0], [1.0]])
+        side = _WALL_SIDE
         terms = np.empty((4, m, 5))
         terms[0:2, :, 0] = kept[:, 0]
         terms[2:4, :, 0] = kept[:, 1]
@@ -379,84 +399,111 @@ class ContactGraph:
         terms[:, :, 4] = [[0.0], [-self.Xmax], [0.0], [-self.Ymax]]
         reaches = exact_sum_sign(terms.reshape(4 * m, 5)).reshape(4, m) * side >= 0
         disk, wall = np.nonzero(reaches.T)
-        return disk.astype(np.int64), wall.astype(np.int64)
+        return disk, wall
 
     def _build_forest(self, kept: np.ndarray, edge_u: np.ndarray, edge_v: np.ndarray, edge_wall: np.ndarray) -> None:
         """The 2-core, a breadth-first spanning forest of it (rooted at OUT first) and the
-        pieces of every core edge's embedding, ready for queries. Plain Python lists for a
-        graph of at most VECTOR_QUERY_LIMIT edges, numpy arrays beyond (same results)."""
+        pieces of every core edge's embedding, ready for queries: plain Python lists for a
+        graph of at most VECTOR_QUERY_LIMIT edges, numpy arrays beyond (same forest).
+
+        Sets: ``_core_ids`` (graph node of each forest node: kept disk k, or m for OUT),
+        ``_out_local`` (OUT's forest node, -1 if not in the core), ``_edge_u``,
+        ``_edge_v``, ``_edge_wall`` (wall name or None) per forest edge, ``_parent``,
+        ``_parent_edge``, ``_depth`` per forest node, the non-tree edges and their
+        depth sums, and the potentials' steps.
+        """
+        self._vectorised = len(edge_u) > self.VECTOR_QUERY_LIMIT
+        if not self._vectorised:
+            self._build_lean(kept, edge_u.tolist(), edge_v.tolist(), edge_wall.tolist())
+            return
         m = len(kept)
-        lean = len(edge_u) <= self.VECTOR_QUERY_LIMIT
-        if lean:
-            edge_u, edge_v, edge_wall = edge_u.tolist(), edge_v.tolist(), edge_wall.tolist()
-        removed = _peeled_trees(m + 1, *_adjacency(m + 1, edge_u, edge_v))
+        removed = _peeled_trees(_adjacency(m + 1, edge_u, edge_v)[0])
         # The core, renumbered: nodes 0..count-1 (OUT, if in it, last), its edges u -> v.
-        if lean:
-            core_ids = [x for x in range(m + 1) if not removed[x]]
-            local = {x: k for k, x in enumerate(core_ids)}
-            core_edges = [e for e, (a, b) in enumerate(zip(edge_u, edge_v)) if not removed[a] and not removed[b]]
-            u = [local[edge_u[e]] for e in core_edges]
-            v = [local[edge_v[e]] for e in core_edges]
-            wall = [edge_wall[e] for e in core_edges]
-        else:
-            core = ~np.array(removed, dtype=bool)
-            in_core = core[edge_u] & core[edge_v]
-            local_array = np.cumsum(core) - 1
-            u, v, wall = local_array[edge_u[in_core]], local_array[edge_v[in_core]], edge_wall[in_core]
-            core_ids = core.nonzero()[0].tolist()
+        core = ~np.array(removed, dtype=bool)
+        in_core = core[edge_u] & core[edge_v]
+        local = np.cumsum(core) - 1
+        u, v, wall = local[edge_u[in_core]], local[edge_v[in_core]], edge_wall[in_core]
+        core_ids = core.nonzero()[0].tolist()
         count, edges = len(core_ids), len(u)
-        self._core_ids = core_ids  # node (kept disk, or m for OUT) of each core node
+        self._core_ids = core_ids
         self._out_local = count - 1 if count and core_ids[-1] == m else -1
         self._edge_u, self._edge_v = u, v
-        self._edge_wall = [WALLS[w] if w >= 0 else None for w in (wall if lean else wall.tolist())]
-        # Breadth-first forest over the core's adjacency.
-        neighbour, incident, start = _adjacency(count, u, v)
-        parent, parent_edge, depth, seen = [-1] * count, [-1] * count, [0] * count, [False] * count
+        self._edge_wall = [WALLS[w] if w >= 0 else None for w in wall.tolist()]
+        order = self._breadth_first(*_adjacency(count, u, v), [False] * count, self._out_local)
+        # Potentials are set in BFS order: node = parent + sign * (the edge's weight), the
+        # sign +1 where the edge runs parent -> node.
+        self._step_node = order
+        self._step_parent = [self._parent[x] for x in order]
+        self._step_edge = np.array([self._parent_edge[x] for x in order], dtype=np.int64)
+        self._step_sign = np.where(u[self._step_edge] == np.array(self._step_parent, dtype=np.int64), 1, -1)
+        tree = np.zeros(edges, dtype=bool)
+        tree[self._step_edge] = True
+        self._non_tree = (~tree).nonzero()[0]
+        depth = np.array(self._depth, dtype=np.int64)
+        self._non_tree_length = depth[u[self._non_tree]] + depth[v[self._non_tree]]
+        # Node positions (OUT at the hub) and the straight pieces of each edge's embedding.
+        self._node_x = np.append(kept[:, 0], self.far_box[0])[core_ids]
+        self._node_y = np.append(kept[:, 1], self.far_box[1])[core_ids]
+        self._piece_edge, pieces = self._embedding_pieces(u, v, wall)
+        self._piece_ax, self._piece_ay, self._piece_bx, self._piece_by = pieces
+
+    def _build_lean(self, kept: np.ndarray, u: list[int], v: list[int], wall: list[int]) -> None:
+        """:meth:`_build_forest` for a small graph in plain lists; forest nodes are the
+        graph's nodes (the peeled ones stay unused) and forest edges its edges."""
+        m = len(kept)
+        count = m + 1
+        neighbours: list[list[int]] = [[] for _ in range(count)]
+        incident: list[list[int]] = [[] for _ in range(count)]
+        for e, a in enumerate(u):  # u-ends first, then v-ends: the order of _adjacency
+            neighbours[a].append(v[e])
+            incident[a].append(e)
+        for e, b in enumerate(v):
+            neighbours[b].append(u[e])
+            incident[b].append(e)
+        removed = _peeled_trees(neighbours)
+        self._core_ids = list(range(count))
+        self._out_local = -1 if removed[m] else m
+        self._edge_u, self._edge_v = u, v
+        self._edge_wall = [WALLS[w] if w >= 0 else None for w in wall]
+        order = self._breadth_first(neighbours, incident, removed, self._out_local)
+        parent, parent_edge, depth = self._parent, self._parent_edge, self._depth
+        tree = [False] * len(u)
+        for x in order:
+            tree[parent_edge[x]] = True
+        core_edges = [e for e in range(len(u)) if not removed[u[e]] and not removed[v[e]]]
+        self._non_tree = [e for e in core_edges if not tree[e]]
+        self._non_tree_length = [depth[u[e]] + depth[v[e]] for e in self._non_tree]
+        self._lean_steps = [(x, parent[x], parent_edge[x], 1 if u[parent_edge[x]] == parent[x] else -1) for x in order]
+        self._lean_ends = list(zip(u, v))
+        hub = (self.far_box[0], self.far_box[1])
+        xy = [(float(x), float(y)) for x, y in kept[:, :2].tolist()] + [hub]
+        self._lean_nodes = [(x,) + xy[x] for x in range(count) if not removed[x]]
+        self._lean_edges = [(e, u[e], v[e], self._lean_embedding(xy[u[e]], xy[v[e]], wall[e])) for e in core_edges]
+
+    def _breadth_first(self, neighbours: list[list[int]], incident: list[list[int]], skip: list[bool], out: int) -> list[int]:
+        """Breadth-first forest over the nodes not in ``skip`` (adjacency lists as
+        :func:`_adjacency` makes them), roots OUT (if >= 0) then in increasing order: sets
+        ``_parent``, ``_parent_edge``, ``_depth``; returns the non-root nodes in visiting
+        order."""
+        count = len(neighbours)
+        parent, parent_edge, depth = [-1] * count, [-1] * count, [0] * count
+        seen = list(skip)
         order: list[int] = []
-        for root in ([self._out_local] if self._out_local >= 0 else []) + list(range(count)):
+        for root in ([out] if out >= 0 else []) + list(range(count)):
             if seen[root]:
                 continue
             seen[root] = True
             queue = [root]
             for x in queue:
                 below = depth[x] + 1
-                for w, e in zip(neighbour[start[x] : start[x + 1]], incident[start[x] : start[x + 1]]):
+                for w, e in zip(neighbours[x], incident[x]):
                     if not seen[w]:
                         seen[w] = True
                         parent[w], parent_edge[w], depth[w] = x, e, below
                         queue.append(w)
             order.extend(queue[1:])
         self._parent, self._parent_edge, self._depth = parent, parent_edge, depth
-        # Potentials are set in BFS order: node = parent + sign * (the edge's weight), the
-        # sign +1 where the edge runs parent -> node.
-        self._step_node = order
-        self._step_parent = [parent[x] for x in order]
-        step_edge = [parent_edge[x] for x in order]
-        x_low, y_low = self.far_box[0], self.far_box[1]
-        if lean:
-            tree = [False] * edges
-            for e in step_edge:
-                tree[e] = True
-            self._non_tree = [e for e in range(edges) if not tree[e]]
-            self._non_tree_length = [depth[u[e]] + depth[v[e]] for e in self._non_tree]
-            self._lean_steps = [(x, p, e, 1 if u[e] == p else -1) for x, p, e in zip(order, self._step_parent, step_edge)]
-            self._lean_ends = list(zip(u, v))
-            self._lean_nodes = [(float(kept[x, 0]), float(kept[x, 1])) if x < m else (x_low, y_low) for x in core_ids]
-            self._lean_pieces = [self._lean_embedding(self._lean_nodes[a], self._lean_nodes[b], w) for a, b, w in zip(u, v, wall)]
-        else:
-            self._step_edge = np.array(step_edge, dtype=np.int64)
-            self._step_sign = np.where(u[self._step_edge] == np.array(self._step_parent, dtype=np.int64), 1, -1)
-            tree = np.zeros(edges, dtype=bool)
-            tree[self._step_edge] = True
-            self._non_tree = (~tree).nonzero()[0]
-            depth_array = np.array(depth, dtype=np.int64)
-            self._non_tree_length = depth_array[u[self._non_tree]] + depth_array[v[self._non_tree]]
-            # Node positions (OUT at the hub) and the straight pieces of each edge's embedding.
-            self._node_x = np.append(kept[:, 0], x_low)[core_ids]
-            self._node_y = np.append(kept[:, 1], y_low)[core_ids]
-            self._piece_edge, pieces = self._embedding_pieces(u, v, wall)
-            self._piece_ax, self._piece_ay, self._piece_bx, self._piece_by = pieces
-        self._vectorised = not lean
+        return order
 
     def _lean_embedding(self, a: tuple[float, float], b: tuple[float, float], wall: int) -> list[tuple[float, float, float, float]]:
         """:meth:`_embedding_pieces` of one edge a -> b in plain floats (b is the hub for a
@@ -508,13 +555,15 @@ class ContactGraph:
             swept = _swept_angles(self._piece_ax, self._piece_ay, self._piece_bx, self._piece_by, px, py)
             total = np.bincount(self._piece_edge, weights=swept, minlength=len(self._edge_u))
             return np.rint((total - theta[self._edge_v] + theta[self._edge_u]) / _TWO_PI).astype(np.int64)
-        theta = [math.atan2(y - py, x - px) for x, y in self._lean_nodes]
-        wraps = []
-        for (u, v), pieces in zip(self._lean_ends, self._lean_pieces):
+        theta = [0.0] * len(self._core_ids)
+        for node, x, y in self._lean_nodes:
+            theta[node] = math.atan2(y - py, x - px)
+        wraps = [0] * len(self._edge_u)  # 0 on the edges outside the core: never read
+        for e, u, v, pieces in self._lean_edges:
             total = 0.0
             for ax, ay, bx, by in pieces:
                 total += _swept_angle(ax, ay, bx, by, px, py)
-            wraps.append(round((total - theta[v] + theta[u]) / _TWO_PI))
+            wraps[e] = round((total - theta[v] + theta[u]) / _TWO_PI)
         return wraps
 
     def barrier(self, start: Sequence[float], goal: Sequence[float]) -> BarrierCertificate | None:
@@ -618,42 +667,23 @@ class ContactGraph:
         return BarrierCertificate(chain, around, winding, self.far_box, chain_polygon(chain, self.obstacles, self.far_box))
 
 
-_PAIRS: dict[int, tuple[np.ndarray, np.ndarray]] = {}
-
-
-def _all_pairs(m: int) -> tuple[np.ndarray, np.ndarray]:
-    """``np.triu_indices(m, 1)``, kept per m (it costs more than the small tests it feeds)."""
-    if m not in _PAIRS:
-        _PAIRS[m] = tuple(index.astype(np.int64) for index in np.triu_indices(m, 1))
-    return _PAIRS[m]
-
-
-def _adjacency(count: int, u: Sequence[int], v: Sequence[int]) -> tuple[list[int], list[int], list[int]]:
-    """CSR adjacency lists of an undirected multigraph with edges u[e] - v[e] (lists, or
-    numpy arrays for many edges): (neighbour, edge) of node x at positions start[x] ..
-    start[x + 1] - 1, in the order of e (u-ends first)."""
-    if isinstance(u, list):
-        ends = u + v
-        order = sorted(range(len(ends)), key=ends.__getitem__)
-        others = v + u
-        starts = [0] * (count + 1)
-        for x in ends:
-            starts[x + 1] += 1
-        for x in range(count):
-            starts[x + 1] += starts[x]
-        return [others[k] for k in order], [k % len(u) for k in order], starts
+def _adjacency(count: int, u: np.ndarray, v: np.ndarray) -> tuple[list[list[int]], list[list[int]]]:
+    """Adjacency lists of an undirected multigraph with edges u[e] - v[e]: for each node
+    its neighbours and, in step, the edges to them; the edges where it is u first, each
+    group in the order of e (as :meth:`ContactGraph._build_lean` builds them)."""
     ends = np.concatenate((u, v))
     order = np.argsort(ends, kind="stable")
-    neighbour = np.concatenate((v, u))[order]
-    incident = order % max(len(u), 1)
-    start = np.searchsorted(ends[order], np.arange(count + 1))
-    return neighbour.tolist(), incident.tolist(), start.tolist()
+    neighbour = np.concatenate((v, u))[order].tolist()
+    incident = (order % max(len(u), 1)).tolist()
+    start = np.searchsorted(ends[order], np.arange(count + 1)).tolist()
+    return [neighbour[start[x] : start[x + 1]] for x in range(count)], [incident[start[x] : start[x + 1]] for x in range(count)]
 
 
-def _peeled_trees(count: int, neighbour: list[int], incident: list[int], start: list[int]) -> list[bool]:
+def _peeled_trees(neighbours: list[list[int]]) -> list[bool]:
     """Which nodes are not in the 2-core: peeled off as trees by repeatedly removing nodes of
     degree < 2 (parallel edges count twice). The 2-core holds every cycle."""
-    degree = [start[x + 1] - start[x] for x in range(count)]
+    count = len(neighbours)
+    degree = [len(slots) for slots in neighbours]
     removed = [False] * count
     stack = [x for x in range(count) if degree[x] <= 1]
     while stack:
@@ -661,7 +691,7 @@ def _peeled_trees(count: int, neighbour: list[int], incident: list[int], start: 
         if removed[x]:
             continue
         removed[x] = True
-        for w in neighbour[start[x] : start[x + 1]]:
+        for w in neighbours[x]:
             if not removed[w]:
                 degree[w] -= 1
                 if degree[w] == 1:

@@ -70,11 +70,16 @@ def test_straight_line_world_has_no_barrier(seed, radius_kind, n_obstacles, scal
     assert _world_barrier(world) is None, world.describe()
 
 
-@settings(deadline=None, max_examples=25)
-@given(st.integers(0, 10**6), st.sampled_from(RADIUS_KINDS), st.integers(0, 200), st.sampled_from(["goal", "start"]))
-def test_the_lean_and_the_vectorised_paths_agree(seed, radius_kind, n_clutter, enclose):
+@settings(deadline=None, max_examples=30)
+@given(st.integers(0, 10**6), st.sampled_from(RADIUS_KINDS), st.integers(0, 200), st.sampled_from(["ring around goal", "ring around start", "wall", "straight line"]))
+def test_the_lean_and_the_vectorised_paths_agree(seed, radius_kind, n_clutter, kind):
     # Small worlds take plain-Python paths, large ones numpy and a grid; force each both ways.
-    world = ring_world(seed, radius_kind, n_clutter, enclose)
+    if kind == "wall":
+        world = wall_world(seed, radius_kind, 8 + seed % 30, None, n_clutter)
+    elif kind == "straight line":
+        world = straight_line_world(seed, radius_kind, n_clutter)
+    else:
+        world = ring_world(seed, radius_kind, n_clutter, kind.split()[-1])
     obstacles = parse_circular_obstacles(world.obstacles)
     answers = []
     for all_pairs, vector in ((10**9, 10**9), (0, 0), (10**9, -1), (1, 10**9)):
@@ -82,7 +87,10 @@ def test_the_lean_and_the_vectorised_paths_agree(seed, radius_kind, n_clutter, e
         graph.ALL_PAIRS_LIMIT, graph.VECTOR_QUERY_LIMIT = all_pairs, vector
         graph.__init__(world.robot_radius, world.xmax, world.ymax, obstacles)
         certificate = graph.barrier(world.qI, world.qG)
-        _check(certificate, world.robot_radius, world.xmax, world.ymax, world.obstacles, world.qI, world.qG)
+        if world.solvable:
+            assert certificate is None, world.describe()
+        else:
+            _check(certificate, world.robot_radius, world.xmax, world.ymax, world.obstacles, world.qI, world.qG)
         answers.append((sorted(map(tuple, graph.touching.tolist())), sorted(graph.wall_contacts), certificate))
     assert all(answer == answers[0] for answer in answers[1:])
 
