@@ -270,7 +270,8 @@ class ContactGraph:
 
     #: at most this many disks: every pair is culled in one vectorised call (else a grid)
     ALL_PAIRS_LIMIT = 64
-    #: more 2-core edges than this: a query computes its angles in numpy, else in floats
+    #: more edges than this: the forest is built and queried with numpy arrays, else with
+    #: plain lists and floats (cheaper for small graphs)
     VECTOR_QUERY_LIMIT = 40
 
     def __init__(self, robot_radius: float, Xmax: float, Ymax: float, obstacles: np.ndarray):
