@@ -21,6 +21,7 @@ __all__ = [
     "draw_path",
     "draw_cspace_boundary",
     "draw_plan",
+    "draw_barrier",
 ]
 
 
@@ -134,7 +135,24 @@ def draw_cspace_boundary(ax: Any, robot_radius: float, Xmax: float, Ymax: float,
         ax.add_patch(Rectangle((r, r), Xmax - 2 * r, Ymax - 2 * r, fill=False, edgecolor="tab:red", linestyle="--", linewidth=0.8, zorder=2, label=label))
 
 
-def draw_plan(ax: Any, robot_radius: float, Xmax: float, Ymax: float, obstacles: Any, qI: Sequence[float], qG: Sequence[float], G: Any, path: Sequence[Sequence[float]], title: str = "", legend: str = "outside") -> None:
+def draw_barrier(ax: Any, certificate: Any, robot_radius: float, obstacles: Any, label: str | None = "barrier: no path exists") -> None:
+    """A proof that no path exists (a :class:`barrier.BarrierCertificate`): the chain's
+    obstacles filled in orange with their C-space disks outlined, and the chain's polygon
+    (through the centres; through the walls it runs outside the box, so the axis clips it)
+    as a bold purple line."""
+    from matplotlib.collections import PatchCollection
+    from matplotlib.patches import Circle, Polygon
+
+    from obstacle import parse_circular_obstacles
+
+    disks = parse_circular_obstacles(obstacles)
+    members = [item for item in certificate.chain if not isinstance(item, str)]
+    ax.add_collection(PatchCollection([Circle((disks[i, 0], disks[i, 1]), disks[i, 2]) for i in members], facecolor="tab:orange", edgecolor="none", zorder=2.2))
+    ax.add_collection(PatchCollection([Circle((disks[i, 0], disks[i, 1]), disks[i, 2] + robot_radius) for i in members], facecolor="none", edgecolor="tab:orange", linewidth=1.2, zorder=2.2))
+    ax.add_patch(Polygon(certificate.polygon, closed=True, fill=False, edgecolor="tab:purple", linewidth=2.0, zorder=3, label=label))
+
+
+def draw_plan(ax: Any, robot_radius: float, Xmax: float, Ymax: float, obstacles: Any, qI: Sequence[float], qG: Sequence[float], G: Any, path: Sequence[Sequence[float]], title: str = "", legend: str = "outside", certificate: Any = None, graph_label: str = "RRT tree") -> None:
     """The full figure of one planning call.
 
     Draws the workspace [0, Xmax] x [0, Ymax], the obstacles filled, their C-space
@@ -154,6 +172,9 @@ def draw_plan(ax: Any, robot_radius: float, Xmax: float, Ymax: float, obstacles:
         title: the axis title.
         legend: ``"outside"`` (below the axis, so it hides nothing; the default),
             ``"inside"`` (upper left corner) or ``"none"``.
+        certificate: a proof that no path exists (``last_result.certificate``), drawn
+            with :func:`draw_barrier`; None draws none.
+        graph_label: what G is, for the legend (e.g. "tangent graph").
     """
     from matplotlib.patches import Rectangle
 
@@ -166,7 +187,9 @@ def draw_plan(ax: Any, robot_radius: float, Xmax: float, Ymax: float, obstacles:
     draw_cspace_obstacles(ax, obstacles, robot_radius, label=f"C-space obstacles and walls (grown by r = {robot_radius:g})")
     draw_cspace_boundary(ax, robot_radius, Xmax, Ymax)
     if G is not None:
-        G.draw(ax, vertex_color="0.55", edge_color="0.65", vertex_size=2, linewidth=0.5, label=f"RRT tree ({len(G)} vertices)" if hasattr(G, "__len__") else "RRT tree", zorder=1)
+        G.draw(ax, vertex_color="0.55", edge_color="0.65", vertex_size=2, linewidth=0.5, label=f"{graph_label} ({len(G)} vertices)" if hasattr(G, "__len__") else graph_label, zorder=1)
+    if certificate is not None:
+        draw_barrier(ax, certificate, robot_radius, obstacles)
     if path is not None and len(path):
         draw_path(ax, path, label=f"path ({len(path)} vertices)", vertex_markers=True)
     arrow = max(0.05 * max(Xmax, Ymax), robot_radius * 1.5)

@@ -24,20 +24,23 @@ from typing import Any, Sequence
 import numpy as np
 import numpy.random  # noqa: F401  (numpy imports it lazily: pay that at import, not in plan())
 
-from barrier import BarrierCertificate, find_barrier
-from graph import Graph, TreePair
+from barrier import BarrierCertificate, ContactGraph, find_barrier
+from graph import Graph, Tree, TreePair
 from motion_plan import apply_motions, format_motions, motion_parameterisation, motions_from_path
 from obstacle import parse_circular_obstacles
-from planning import DiskCollisionChecker, EuclideanDistanceComputator, PlannerResult, StraightEdgeCreator, path_length, rrt
+from planning import DiskCollisionChecker, EuclideanDistanceComputator, PlannerResult, StraightEdgeCreator, TerminationCondition, path_length, rrt
 from prm import ProbabilisticRoadmap, prm
 from rrt_connect import rrt_connect
 from shortcut import shortcut_path
+from shortest_path import shortest_path
+from tangent_graph import TangentGraph
 from validation import configuration, finite_number, real_number, workspace
 
 __all__ = [
     "ALGORITHMS",
     "BarrierCertificate",
     "CircularMobileRobotPathPlanning",
+    "DEFAULT_LENGTH_TOLERANCE",
     "DEFAULT_MAX_ITERATIONS",
     "DEFAULT_TIME_LIMIT",
     "apply_motions",
@@ -51,8 +54,11 @@ __all__ = [
 DEFAULT_MAX_ITERATIONS = 2_000_000
 #: time limit in seconds of :meth:`CircularMobileRobotPathPlanning.plan` by default
 DEFAULT_TIME_LIMIT = 10.0
-#: the planners behind ``algorithm=``: single-tree RRT, balanced bidirectional RRT, PRM
-ALGORITHMS = ("rrt", "rrt_connect", "prm")
+#: the planners behind ``algorithm=``: single-tree RRT, balanced bidirectional RRT, PRM,
+#: and the exact shortest path on the tangent graph
+ALGORITHMS = ("rrt", "rrt_connect", "prm", "shortest")
+#: how much longer than the optimum ``algorithm="shortest"``'s path may be, by default (0.1 %)
+DEFAULT_LENGTH_TOLERANCE = 1e-3
 
 
 class CircularMobileRobotPathPlanning:
@@ -75,17 +81,28 @@ class CircularMobileRobotPathPlanning:
         tol: nearest points closer than this to a vertex use the vertex, and motions
             shorter than this are dropped (default ``1e-7 * max(Xmax, Ymax)``).
         algorithm: ``"rrt"`` (:func:`planning.rrt`), ``"rrt_connect"``
-            (:func:`planning.rrt_connect`, two trees; ``pr`` is not used) or ``"prm"``
-            (:func:`planning.prm`; the roadmap is built at the first ``plan`` and kept
-            for later calls on this object, growing when a query needs it).
-        shortcut: shorten every path found with :func:`planning.shortcut_path` (exact;
+            (:func:`rrt_connect.rrt_connect`, two trees; ``pr`` is not used), ``"prm"``
+            (:func:`prm.prm`; the roadmap is built at the first ``plan`` and kept for
+            later calls on this object, growing when a query needs it) or
+            ``"shortest"`` (:func:`shortest_path.shortest_path`: the exact shortest path
+            on the tangent graph, searched with A*; complete; ``pr`` and ``seed`` are not
+            used, ``max_iterations`` counts A* expansions).
+        shortcut: shorten every path found with :func:`shortcut.shortcut_path` (exact;
             ``last_result.details`` then holds the lengths before and after).
+        length_tolerance: ``"shortest"`` only: the returned path is at most
+            ``(1 + length_tolerance)`` times the optimum (``last_result.optimal_length``);
+            positive.
+
+    Every ``plan`` first decides exactly whether a path exists (:class:`barrier.ContactGraph`,
+    built at the first ``plan`` and kept): if not, it returns at once with the proof in
+    ``last_result.certificate``.
 
     Raises:
         TypeError, ValueError: for bad input, naming what is wrong.
 
     After every :meth:`plan` call, ``last_result`` is a :class:`planning.PlannerResult`
-    (``solved``, ``reason``, ``iterations``, ``seconds``, ``tree_size``, ``path_length``).
+    (``solved``, ``reason``, ``iterations``, ``seconds``, ``tree_size``, ``path_length``,
+    ``certificate``, ``optimal_length``).
     """
 
     def __init__(
@@ -103,6 +120,7 @@ class CircularMobileRobotPathPlanning:
         tol: float | None = None,
         algorithm: str = "rrt",
         shortcut: bool = False,
+        length_tolerance: float = DEFAULT_LENGTH_TOLERANCE,
     ):
         self.robot_radius, self.Xmax, self.Ymax = workspace(robot_radius, Xmax, Ymax)
         self.obstacles = parse_circular_obstacles(circular_obstacles)
@@ -150,6 +168,11 @@ class CircularMobileRobotPathPlanning:
             raise TypeError(f"shortcut must be True or False, got {shortcut!r}")
         self.algorithm = algorithm
         self.shortcut = bool(shortcut)
+        self.length_tolerance = finite_number(length_tolerance, "length_tolerance")
+        if not self.length_tolerance > 0:
+            raise ValueError(f"length_tolerance must be positive (a relative excess over the optimum, e.g. 1e-3), got {length_tolerance!r}")
+        #: the graph of touching C-space obstacles, made by the first plan() and kept
+        self.contact_graph: ContactGraph | None = None
         #: the PRM roadmap (algorithm="prm"), made by the first plan() and kept
         self.roadmap: ProbabilisticRoadmap | None = None
         self.last_result: PlannerResult | None = None
@@ -160,7 +183,7 @@ class CircularMobileRobotPathPlanning:
         return configuration(q, name, self.robot_radius, self.Xmax, self.Ymax, self.obstacles, self.collision_checker.colliding_obstacle)
 
     # --------------------------------------------------------------- planning
-    def plan(self, qI: Sequence[float], qG: Sequence[float]) -> tuple[Graph | TreePair, list[tuple[float, float]]]:
+    def plan(self, qI: Sequence[float], qG: Sequence[float]) -> tuple[Graph | TreePair | TangentGraph, list[tuple[float, float]]]:
         """Plan a collision-free path of centre positions from qI to qG.
 
         Args:
@@ -168,18 +191,30 @@ class CircularMobileRobotPathPlanning:
 
         Returns:
             ``(G, p)``: what the planner built (``G.draw(ax)`` draws it: the tree for
-            ``"rrt"``, both trees for ``"rrt_connect"``, the roadmap for ``"prm"``) and
+            ``"rrt"``, both trees for ``"rrt_connect"``, the roadmap for ``"prm"``, the part
+            of the tangent graph built for ``"shortest"``) and
             the path as a list of ``(x, y)`` tuples of floats with ``p[0]`` = qI's
             position and ``p[-1]`` = qG's, exactly; every straight segment of p is
-            collision-free (exact check). No path within the limits: ``(G, [])``;
-            ``last_result`` says why (for ``"prm"``: that qI and qG lie in different
-            components of the roadmap, and which limit stopped its growth).
+            collision-free (exact check). No path exists: ``(G, [])`` at once, with
+            ``last_result.reason`` "no path exists: <the barrier in words>" and
+            ``last_result.certificate`` the proof (:class:`barrier.BarrierCertificate`).
+            A path exists but none was found within the limits: ``(G, [])``;
+            ``last_result.reason`` names the limit and ends "; a path exists" (for
+            ``"prm"`` it also says that qI and qG lie in different components of the
+            roadmap).
 
         Raises:
             TypeError, ValueError: qI or qG malformed, outside the box or in collision.
         """
+        began = time.perf_counter()
         start = self._configuration(qI, "qI")
         goal = self._configuration(qG, "qG")
+        if self.contact_graph is None:
+            self.contact_graph = ContactGraph(self.robot_radius, self.Xmax, self.Ymax, self.obstacles)
+        certificate = self.contact_graph.barrier(start[:2], goal[:2])
+        if certificate is not None:
+            return self._no_path(start, goal, certificate, time.perf_counter() - began)
+        deciding = time.perf_counter() - began
         rng = np.random.default_rng(self.seed)
         # The problem and the strategy objects, as every planner of planning.py takes them.
         problem = (self.cspace, start, goal, self.edge_creator, self.distance_computator, self.collision_checker)
@@ -189,11 +224,17 @@ class CircularMobileRobotPathPlanning:
             G, path = tree, (tree.get_path(root, goal_vertex) if goal_vertex is not None else [])
         elif self.algorithm == "rrt_connect":
             G, path, result = rrt_connect(*problem, tol=self.tol, rng=rng, **limits)
-        else:
+        elif self.algorithm == "prm":
             if self.roadmap is None:
                 # Built once per planner (world and seed fixed), then reused by every query.
                 self.roadmap = ProbabilisticRoadmap(self.cspace, self.collision_checker, rng=np.random.default_rng(self.seed), edge_creator=self.edge_creator)
             G, path, result = prm(*problem, roadmap=self.roadmap, **limits)
+        elif self.algorithm == "shortest":
+            termination = TerminationCondition(self.max_iterations, self.time_limit)
+            G, path, result = shortest_path(
+                self.robot_radius, self.Xmax, self.Ymax, self.obstacles, start[:2], goal[:2],
+                clearance=self.clearance, length_tolerance=self.length_tolerance, termination=termination,
+            )
         if self.shortcut and len(path) >= 2:
             # The plan's own generator (after planning) draws the shortcut pairs.
             began = time.perf_counter()
@@ -203,5 +244,28 @@ class CircularMobileRobotPathPlanning:
             spent = time.perf_counter() - began
             result.seconds += spent
             result.details.update(length_before_shortcut=before, length_after_shortcut=result.path_length, shortcut_seconds=spent)
+        if not result.solved:
+            # The decision above proved that a path exists: only a limit stopped the search.
+            result.reason += "; a path exists"
+        result.seconds += deciding
+        result.details["decision_seconds"] = deciding
         self.last_result = result
         return G, path
+
+    def _no_path(self, start: tuple[float, ...], goal: tuple[float, ...], certificate: BarrierCertificate, seconds: float) -> tuple[Graph | TreePair, list]:
+        """``(G, [])`` for a world without a path: G holds the start only (the goal too, for
+        ``"rrt_connect"``'s two trees; PRM's roadmap as it is), ``last_result`` the proof."""
+        if self.algorithm == "prm" and self.roadmap is not None:
+            G: Graph | TreePair = self.roadmap
+        else:
+            G = Tree()
+            G.add_vertex(start[:2])
+            if self.algorithm == "rrt_connect":
+                goal_tree = Tree()
+                goal_tree.add_vertex(goal[:2])
+                G = TreePair(G, goal_tree)
+        self.last_result = PlannerResult(
+            False, f"no path exists: {certificate}", 0, seconds, G.num_vertices(),
+            algorithm=self.algorithm, details={"decision_seconds": seconds}, certificate=certificate,
+        )
+        return G, []

@@ -27,7 +27,7 @@ from typing import Any, Sequence
 
 import numpy as np
 
-from planning import PlannerResult, TerminationCondition
+from planning import PlannerResult, TerminationCondition, path_length
 from tangent_graph import TangentGraph
 
 __all__ = ["shortest_path", "CHECK_EVERY"]
@@ -85,8 +85,7 @@ def shortest_path(
 
     def result(solved: bool, reason: str, expansions: int, path: list, optimum: float | None) -> PlannerResult:
         details.update(circles_opened=graph.circles_opened, segments=len(graph.segments), arcs=len(graph.arcs), segment_tests=graph.segment_tests, disks_dropped=graph.disks["dropped"])
-        length = sum(math.hypot(b[0] - a[0], b[1] - a[1]) for a, b in zip(path, path[1:]))
-        return PlannerResult(solved, reason, expansions, time.perf_counter() - began, len(graph), length, "shortest", details, optimal_length=optimum)
+        return PlannerResult(solved, reason, expansions, time.perf_counter() - began, len(graph), path_length(path), "shortest", details, optimal_length=optimum)
 
     if start == goal:
         return graph, [start], result(True, "solved", 0, [start], 0.0)

@@ -307,6 +307,20 @@ class TangentGraph:
     def __len__(self) -> int:
         return len(self.x)
 
+    # The graph interface of graph.Graph, for code that handles every planner's G alike.
+    def num_vertices(self) -> int:
+        """Nodes built: start, goal and tangent points."""
+        return len(self.x)
+
+    def num_edges(self) -> int:
+        """Tangent segments and arcs built."""
+        return len(self.segments) + len(self.arcs)
+
+    @property
+    def vertices(self) -> np.ndarray:
+        """Node positions, shape (num_vertices(), 2) (a copy)."""
+        return np.column_stack((self.x, self.y)) if self.x else np.empty((0, 2))
+
     def _pinch_angles(self) -> dict[int, list[float]]:
         """Directions (from its centre) where a circle touches another disk or a wall
         (tangency within rounding): tangent points there are no nodes."""
@@ -644,13 +658,17 @@ class TangentGraph:
             self.arcs.append((i, float(start[k]), sweep))
 
     # ---------------------------------------------------------------- drawing
-    def draw(self, ax: Any, color: str = "0.6", linewidth: float = 0.5, alpha: float = 1.0, zorder: float = 1.0, **_: Any) -> None:
-        """Draw the segments (one LineCollection), the arcs (another) and the nodes."""
+    def draw(self, ax: Any, color: str = "0.6", linewidth: float = 0.5, alpha: float = 1.0, zorder: float = 1.0, label: str | None = None, edge_color: str | None = None, **_: Any) -> None:
+        """Draw the segments (one LineCollection), the arcs (another, dotted) and the nodes.
+
+        Takes :meth:`graph.Graph.draw`'s keywords too (``edge_color`` for ``color``,
+        ``label`` on the segments); others are ignored."""
         from matplotlib.collections import LineCollection
 
+        color = edge_color or color
         if self.segments:
             seg = [((self.x[u], self.y[u]), (self.x[v], self.y[v])) for u, v in self.segments]
-            ax.add_collection(LineCollection(seg, colors=color, linewidths=linewidth, alpha=alpha, zorder=zorder))
+            ax.add_collection(LineCollection(seg, colors=color, linewidths=linewidth, alpha=alpha, zorder=zorder, label=label))
         if self.arcs:
             lines = []
             for i, a0, sweep in self.arcs:

@@ -106,7 +106,7 @@ def test_unsolvable_world_prints_no_path_and_still_saves(tmp_path):
     file = _write_world(tmp_path, world, False)
     done = _main(["--world", str(file), "--max-iterations", "300", "--save", str(tmp_path / "none.png")])
     assert done.returncode == 0, done.stderr
-    assert "no path" in done.stdout and "iteration limit" in done.stdout
+    assert "no path exists: obstacles " in done.stdout and "form a closed barrier around qG" in done.stdout, done.stdout
     _assert_png(tmp_path / "none.png")
 
 

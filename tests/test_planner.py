@@ -32,6 +32,7 @@ from planning import (
     path_length,
     rrt,
 )
+from barrier_checker import certificate_problems
 from worlds import RADIUS_KINDS, straight_line_world, wall_world, ring_world
 
 seeds = st.integers(0, 2**32 - 1)
@@ -129,10 +130,10 @@ def test_grid_sized_worlds_are_generated():
     max_iterations=st.sampled_from([1, 200, 700]),
     scale=scales,
 )
-def test_ring_worlds_return_no_path_at_the_iteration_limit(seed, radius_kind, n_clutter, enclose, max_iterations, scale):
+def test_ring_worlds_are_proven_to_have_no_path(seed, radius_kind, n_clutter, enclose, max_iterations, scale):
     world = ring_world(seed, radius_kind, n_clutter, enclose, scale)
     planner, G, p = _plan(world, seed % 1000, pr=0.2, max_iterations=max_iterations)
-    _assert_no_path_at_iteration_limit(world, planner, G, p, max_iterations)
+    _assert_no_path_with_proof(world, planner, G, p)
 
 
 @settings(deadline=None, max_examples=40)
@@ -144,30 +145,46 @@ def test_ring_worlds_return_no_path_at_the_iteration_limit(seed, radius_kind, n_
     max_iterations=st.sampled_from([50, 700]),
     scale=scales,
 )
-def test_walls_return_no_path_at_the_iteration_limit(seed, radius_kind, n_wall, n_clutter, max_iterations, scale):
+def test_walls_are_proven_to_have_no_path(seed, radius_kind, n_wall, n_clutter, max_iterations, scale):
     world = wall_world(seed, radius_kind, n_wall, None, n_clutter, scale)
     planner, G, p = _plan(world, seed % 1000, pr=0.2, max_iterations=max_iterations)
-    _assert_no_path_at_iteration_limit(world, planner, G, p, max_iterations)
+    _assert_no_path_with_proof(world, planner, G, p)
 
 
-def _assert_no_path_at_iteration_limit(world, planner, G, p, max_iterations):
+def _assert_no_path_with_proof(world, planner, G, p):
+    """Unsolvable by construction: (G, []) at once, no iteration spent, and a proof that the
+    tests' own checker accepts."""
     result = planner.last_result
     assert p == [], world.describe()
     assert not result.solved
-    assert result.reason.startswith("iteration limit") and str(max_iterations) in result.reason, result.reason
-    assert result.iterations == max_iterations
+    assert result.reason.startswith("no path exists: ") and result.reason.endswith(str(result.certificate)), result.reason
+    assert certificate_problems(result.certificate, world.robot_radius, world.xmax, world.ymax, world.obstacles, world.qI, world.qG) == [], world.describe()
+    assert result.iterations == 0
     assert isinstance(result.seconds, float) and result.seconds >= 0.0
-    assert result.tree_size == G.num_vertices() >= 1 and result.path_length == 0.0
+    assert result.tree_size == G.num_vertices() == 1 and result.path_length == 0.0
+    assert G.vertices[0].tolist() == [world.qI[0], world.qI[1]]
+
+
+@pytest.mark.parametrize("max_iterations", [1, 3])
+def test_a_solvable_world_stopped_by_the_iteration_limit_says_a_path_exists(max_iterations):
+    # A wall with a gap of 1e-7 of the box: the RRT cannot cross it in 3 iterations.
+    world = wall_world(5, "normal", 30, 1e-7, 10)
+    planner, G, p = _plan(world, 0, max_iterations=max_iterations)
+    result = planner.last_result
+    assert p == [] and not result.solved and result.certificate is None
+    assert result.reason == f"iteration limit: no path after {max_iterations} iterations; a path exists", result.reason
+    assert result.iterations == max_iterations and result.tree_size == G.num_vertices() >= 1
     assert G.vertices[0].tolist() == [world.qI[0], world.qI[1]]
     _assert_tree_is_free(world, G)
 
 
-def test_time_limit_stops_an_unsolvable_world():
-    world = ring_world(11, "normal", 30)
-    planner, G, p = _plan(world, 3, max_iterations=None, time_limit=0.3)
+def test_time_limit_stops_a_solvable_world_and_says_a_path_exists():
+    # The RRT (seed 3) needs about 1 000 iterations (30 ms here) to find this wall's gap.
+    world = wall_world(14, "normal", 30, 1e-7, 30)
+    planner, G, p = _plan(world, 3, max_iterations=None, time_limit=0.002)
     result = planner.last_result
-    assert p == [] and not result.solved
-    assert result.reason.startswith("time limit") and "0.3 s" in result.reason, result.reason
+    assert p == [] and not result.solved and result.certificate is None
+    assert result.reason == "time limit: no path after 0.002 s; a path exists", result.reason
     assert result.iterations > 0 and result.seconds > 0.0 and result.tree_size == G.num_vertices()
 
 

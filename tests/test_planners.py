@@ -34,6 +34,7 @@ from planning import (
     rrt_connect,
     shortcut_path,
 )
+from barrier_checker import certificate_problems
 from worlds import RADIUS_KINDS, straight_line_world, wall_world
 
 COURSE = dict(robot_radius=0.5, xmax=6.0, ymax=5.0, obstacles=[(3.0, 1.5, 1.12), (2.5, 3.0, 0.5)], qI=(1.0, 1.0), qG=(5.0, 3.0))
@@ -141,19 +142,26 @@ def test_straight_line_worlds_are_solved_exactly(seed, radius_kind, n_obstacles,
 def test_success_rates_at_least_rrts_on_the_same_worlds():
     """Random forests with a small budget: each new planner solves at least what rrt solves."""
     worlds = [forest_world(seed) for seed in range(8)]
-    solved = {}
+    solved, proven = {}, {}
     for algorithm in ALGORITHMS:
-        count = 0
+        count = without_path = 0
         for i, world in enumerate(worlds):
             planner = _planner(world, algorithm, seed=i, max_iterations=1500)
             _, p = planner.plan(world.qI, world.qG)
+            result = planner.last_result
             if p:
                 _assert_exact(world, planner, p)
                 count += 1
+            elif result.certificate is not None:
+                assert result.reason.startswith("no path exists: "), result.reason
+                assert certificate_problems(result.certificate, world.robot_radius, world.xmax, world.ymax, world.obstacles, world.qI, world.qG) == []
+                without_path += 1
             else:
-                assert planner.last_result.reason.startswith("iteration limit"), planner.last_result.reason
-        solved[algorithm] = count
+                assert result.reason.startswith("iteration limit") and result.reason.endswith("; a path exists"), result.reason
+        solved[algorithm], proven[algorithm] = count, without_path
+    assert len(set(proven.values())) == 1, proven  # the decision comes first, whatever the planner
     assert solved["rrt_connect"] >= solved["rrt"] and solved["prm"] >= solved["rrt"], solved
+    assert solved["shortest"] + proven["shortest"] == len(worlds), (solved, proven)  # complete
     assert solved["rrt_connect"] >= 1, solved  # the comparison is not vacuous
 
 
@@ -177,9 +185,10 @@ def test_the_same_seed_gives_the_same_path(algorithm, shortcut):
         results.append((p, G.num_vertices(), G.num_edges(), planner.last_result.iterations))
     assert results[0] == results[1]
     assert results[0][0], "solved"
-    other = _planner(world, algorithm, seed=12, shortcut=shortcut)
-    G, p = other.plan(world.qI, world.qG)
-    assert (p, G.num_vertices()) != results[0][:2]  # the seed matters
+    if algorithm != "shortest":  # the exact planner draws no samples: the seed does not matter
+        other = _planner(world, algorithm, seed=12, shortcut=shortcut)
+        G, p = other.plan(world.qI, world.qG)
+        assert (p, G.num_vertices()) != results[0][:2]  # the seed matters
 
 
 # ------------------------------------------------------------------------ rrt_connect
@@ -235,23 +244,35 @@ def test_rrt_connect_without_the_disk_checkers_extras():
 
 
 def test_rrt_connect_stops_at_the_iteration_limit_on_a_wall():
+    # A wall with a gap of 1e-7 of the box: two iterations cannot cross it.
+    world = wall_world(5, "normal", 30, 1e-7, n_clutter=10)
+    planner = _planner(world, "rrt_connect", max_iterations=2)
+    G, p = planner.plan(world.qI, world.qG)
+    assert p == [] and isinstance(G, TreePair) and G.connection is None
+    assert planner.last_result.reason == "iteration limit: no path after 2 iterations; a path exists" and planner.last_result.iterations == 2
+
+
+def test_rrt_connect_on_a_closed_wall_returns_both_roots_and_the_proof():
     world = wall_world(3, "normal", 30, None)
     planner = _planner(world, "rrt_connect", max_iterations=800)
     G, p = planner.plan(world.qI, world.qG)
-    assert p == [] and isinstance(G, TreePair) and G.connection is None
-    assert planner.last_result.reason.startswith("iteration limit") and planner.last_result.iterations == 800
+    result = planner.last_result
+    assert p == [] and isinstance(G, TreePair) and G.connection is None and result.iterations == 0
+    assert G.start_tree.get_vertex(0) == tuple(world.qI[:2]) and G.goal_tree.get_vertex(0) == tuple(world.qG[:2]) and G.num_vertices() == 2
+    assert result.reason.startswith("no path exists: ") and certificate_problems(result.certificate, world.robot_radius, world.xmax, world.ymax, world.obstacles, world.qI, world.qG) == []
 
 
 # ------------------------------------------------------------------------------ PRM
 def test_prm_query_across_components_says_so():
-    """A wall splits the world: the roadmap keeps qI and qG apart and the reason says so."""
-    world = wall_world(5, "normal", 30, None, n_clutter=10)
-    planner = _planner(world, "prm", max_iterations=3000)
+    """A wall with a gap of 1e-7 of the box: a roadmap of three samples keeps qI and qG
+    apart, and the reason says so (and that a path exists)."""
+    world = wall_world(5, "normal", 30, 1e-7, n_clutter=10)
+    planner = _planner(world, "prm", max_iterations=3)
     G, p = planner.plan(world.qI, world.qG)
     assert p == [] and isinstance(G, GraphCC)
     reason = planner.last_result.reason
-    assert "different components" in reason and reason.startswith("iteration limit"), reason
-    assert planner.last_result.iterations <= 3000
+    assert "different components" in reason and reason.startswith("iteration limit") and reason.endswith("; a path exists"), reason
+    assert planner.last_result.iterations <= 3
     assert not G.is_same_component(planner.roadmap.add_configuration(world.qI), planner.roadmap.add_configuration(world.qG))
     # A query on one side of the wall is answered by the same roadmap.
     left = (world.qI[0], world.ymax / 2)

@@ -57,6 +57,19 @@ def _plan(monkeypatch, sequential_below, world, seed, iterations):
     return G, p, planner.last_result
 
 
+def _grow(monkeypatch, sequential_below, world, seed, iterations):
+    """planning.rrt alone, without the planner's exact decision first: on a world without
+    a path the tree then grows to the iteration limit."""
+    monkeypatch.setattr(planning, "_SEQUENTIAL_BELOW", sequential_below)
+    r, size, obstacles, qI, qG = world
+    planner = CircularMobileRobotPathPlanning(r, size, size, obstacles, seed=seed, max_iterations=iterations, time_limit=None)
+    tree, root, goal, result = planning.rrt(
+        planner.cspace, qI, qG, planner.edge_creator, planner.distance_computator, planner.collision_checker,
+        pG=planner.pr, numIt=iterations, tol=planner.tol, rng=np.random.default_rng(seed), time_limit=None,
+    )
+    return tree, (tree.get_path(root, goal) if goal is not None else []), result
+
+
 @pytest.mark.parametrize("world_seed, count, size", [(0, 10, 10.0), (1, 60, 20.0), (2, 150, 30.0), (3, 0, 8.0)])
 @pytest.mark.parametrize("seed", [0, 1, 2])
 def test_batches_build_the_sequential_tree(monkeypatch, world_seed, count, size, seed):
@@ -81,8 +94,8 @@ def test_large_trees_use_the_grid_index_and_still_agree(monkeypatch):
     # Seal the goal in a ring of overlapping disks so the tree keeps growing.
     ring = [(unreachable_goal[0] + 1.2 * math.cos(a), unreachable_goal[1] + 1.2 * math.sin(a), 0.35) for a in np.linspace(0, 2 * math.pi, 16, endpoint=False)]
     world = (r, size, [o for o in obstacles if math.hypot(o[0] - unreachable_goal[0], o[1] - unreachable_goal[1]) > 2.5] + ring, qI, unreachable_goal)
-    G_seq, p_seq, r_seq = _plan(monkeypatch, 10**9, world, 7, 3000)
-    G_bat, p_bat, r_bat = _plan(monkeypatch, 0, world, 7, 3000)
+    G_seq, p_seq, r_seq = _grow(monkeypatch, 10**9, world, 7, 3000)
+    G_bat, p_bat, r_bat = _grow(monkeypatch, 0, world, 7, 3000)
     assert p_seq == p_bat == []
     assert G_bat.num_edges() > G_bat.SWATH_GRID_THRESHOLD
     assert _same_tree(G_seq, G_bat)
