@@ -4,6 +4,8 @@
     python main.py --save out.png           # ... saved instead
     python main.py --world examples/forest.json --seed 3 --pr 0.05
     python main.py --world examples/narrow_gap.json --algorithm rrt_connect --shortcut
+    python main.py --world examples/needle_gap.json --algorithm shortest   # the exact optimum
+    python main.py --world examples/barrier.json   # no path: the proof, drawn
     python main.py --two-robots --animate swap.gif   # two robots on a grid (multirobot.py, draw_two_robots.py)
     python main.py --world examples/bug_trap.json --animate run.gif   # tree growing, then the robot
 
@@ -15,6 +17,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import signal
 import sys
 from typing import NoReturn, Sequence
 
@@ -31,7 +34,8 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--pr", type=float, default=0.1, help="goal-sampling probability in [0, 1] (default 0.1)")
     parser.add_argument("--max-iterations", type=int, default=None, help="iteration limit (default: the planner's)")
     parser.add_argument("--time-limit", type=float, default=None, help="time limit in seconds (default: the planner's)")
-    parser.add_argument("--algorithm", metavar="NAME", default="rrt", help="planner: rrt (default), rrt_connect or prm")
+    parser.add_argument("--algorithm", metavar="NAME", default="rrt", help="planner: rrt (default), rrt_connect, prm or shortest (the exact shortest path)")
+    parser.add_argument("--length-tolerance", type=float, default=None, metavar="EPS", help="shortest: the path is at most (1 + EPS) times the optimum (default 1e-3)")
     parser.add_argument("--shortcut", action="store_true", help="shorten the path found by exact shortcutting")
     parser.add_argument("--save", metavar="FILE.png", help="save the figure there instead of showing it")
     parser.add_argument("--two-robots", action="store_true", help="plan the two-robot grid example instead (see README)")
@@ -66,7 +70,7 @@ def format_path(path: Sequence[Sequence[float]]) -> str:
 
 def _planner_label(args: argparse.Namespace) -> str:
     """The planner's name for figure titles, e.g. "RRT, pr 0.1" or "PRM + shortcut"."""
-    name = {"rrt": f"RRT, pr {args.pr:g}", "rrt_connect": "RRT-Connect", "prm": "PRM"}.get(args.algorithm, args.algorithm)
+    name = {"rrt": f"RRT, pr {args.pr:g}", "rrt_connect": "RRT-Connect", "prm": "PRM", "shortest": "shortest path"}.get(args.algorithm, args.algorithm)
     return name + (" + shortcut" if args.shortcut else "")
 
 
@@ -79,6 +83,8 @@ def plan_world(world: World, args: argparse.Namespace):
         options["max_iterations"] = args.max_iterations
     if args.time_limit is not None:
         options["time_limit"] = args.time_limit
+    if args.length_tolerance is not None:
+        options["length_tolerance"] = args.length_tolerance
     planner = CircularMobileRobotPathPlanning(world.robot_radius, world.Xmax, world.Ymax, world.obstacles, **options)
     G, p = planner.plan(world.qI, world.qG)
     return planner, G, p
@@ -100,10 +106,17 @@ def main(argv: Sequence[str] | None = None) -> int:
     except (ValueError, TypeError) as error:
         _fail(str(error))
     result = planner.last_result
-    print(f"world {world.name}: {result.reason} after {result.iterations} iterations, {result.seconds:.3f} s, tree of {result.tree_size} vertices")
+    if result.certificate is not None:
+        print(f"world {world.name}: no path exists, proved in {1000 * result.seconds:.2f} ms")
+    else:
+        print(f"world {world.name}: {result.reason} after {result.iterations} iterations, {result.seconds:.3f} s, tree of {result.tree_size} vertices")
     if p:
-        print(f"path ({len(p)} vertices, length {result.path_length:.4f}):")
+        optimum = "" if result.optimal_length is None else f", optimum {result.optimal_length:.6f}"
+        print(f"path ({len(p)} vertices, length {result.path_length:.4f}{optimum}):")
         print(format_path(p))
+    elif result.certificate is not None:
+        sentence = str(result.certificate)
+        print(f"{sentence[0].upper()}{sentence[1:]}: every path from qI to qG would cross it.")
     else:
         print("no path")
     motions = None
@@ -135,8 +148,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     from draw_cspace import draw_plan
 
     fig, ax = plt.subplots(figsize=(8, 8 * world.Ymax / world.Xmax + 0.5))
-    title = f"{world.name}: {_planner_label(args)}, seed {args.seed}" + ("" if p else " (no path)")
-    draw_plan(ax, world.robot_radius, world.Xmax, world.Ymax, world.obstacles, world.qI, world.qG, G, p, title=title)
+    seeded = "" if args.algorithm == "shortest" else f", seed {args.seed}"
+    title = f"{world.name}: {_planner_label(args)}{seeded}" + ("" if p else " (no path exists)" if result.certificate is not None else " (no path)")
+    graph_label = {"rrt": "RRT tree", "rrt_connect": "RRT-Connect trees", "prm": "roadmap", "shortest": "tangent graph built"}.get(args.algorithm, "graph")
+    draw_plan(ax, world.robot_radius, world.Xmax, world.Ymax, world.obstacles, world.qI, world.qG, G, p, title=title, certificate=result.certificate, graph_label=graph_label)
     fig.tight_layout()
     if show:
         plt.show()
@@ -149,4 +164,7 @@ def main(argv: Sequence[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
+    if hasattr(signal, "SIGPIPE"):
+        # `python main.py | head` ends quietly, as a Unix tool does, not with a traceback.
+        signal.signal(signal.SIGPIPE, signal.SIG_DFL)
     sys.exit(main())

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import ast
 import json
+import math
 import os
 import subprocess
 import sys
@@ -106,8 +107,44 @@ def test_unsolvable_world_prints_no_path_and_still_saves(tmp_path):
     file = _write_world(tmp_path, world, False)
     done = _main(["--world", str(file), "--max-iterations", "300", "--save", str(tmp_path / "none.png")])
     assert done.returncode == 0, done.stderr
-    assert "no path exists: obstacles " in done.stdout and "form a closed barrier around qG" in done.stdout, done.stdout
+    assert f"world {world.name}: no path exists, proved in " in done.stdout, done.stdout
+    assert "form a closed barrier around qG: every path from qI to qG would cross it." in done.stdout, done.stdout
     _assert_png(tmp_path / "none.png")
+
+
+def test_shortest_prints_the_optimum_and_an_exact_path(tmp_path):
+    world = wall_world(4, "normal", 40, 1e-6, 10)
+    file = _write_world(tmp_path, world, True)
+    done = _main(["--world", str(file), "--algorithm", "shortest", "--length-tolerance", "1e-4", "--save", str(tmp_path / "s.png")])
+    assert done.returncode == 0, done.stderr
+    path = _printed_path(done.stdout)
+    assert path_violations(path, world.robot_radius, world.xmax, world.ymax, world.obstacles, world.qI, world.qG) == []
+    header = next(line for line in done.stdout.splitlines() if line.startswith("path ("))
+    optimum = float(header.split("optimum ")[1].split(")")[0])  # printed to 6 decimals
+    length = sum(math.dist(a, b) for a, b in zip(path, path[1:]))
+    assert optimum - 5e-7 <= length <= (1 + 1e-4) * (optimum + 5e-7), (length, optimum)
+    _assert_png(tmp_path / "s.png")
+
+
+def test_a_barrier_is_drawn_in_the_figure(tmp_path):
+    """The figure of a world without a path shows the proof: the chain's polygon is drawn."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    from matplotlib.figure import Figure
+    from matplotlib.patches import Polygon
+
+    from draw_cspace import draw_plan
+    from midterm import CircularMobileRobotPathPlanning
+
+    world = ring_world(4, "normal", 10)
+    planner = CircularMobileRobotPathPlanning(world.robot_radius, world.xmax, world.ymax, world.obstacles, algorithm="shortest")
+    G, p = planner.plan(world.qI, world.qG)
+    certificate = planner.last_result.certificate
+    ax = Figure().add_subplot()
+    draw_plan(ax, world.robot_radius, world.xmax, world.ymax, world.obstacles, world.qI, world.qG, G, p, certificate=certificate)
+    drawn = [patch for patch in ax.patches if isinstance(patch, Polygon) and patch.get_label().startswith("barrier")]
+    assert len(drawn) == 1 and len(drawn[0].get_xy()) >= len(certificate.polygon)
 
 
 GOOD = {"name": "w", "robot_radius": 0.5, "Xmax": 6.0, "Ymax": 5.0, "obstacles": [[3.0, 1.5, 1.12]], "qI": [1.0, 1.0, 0.0], "qG": [5.0, 3.0, 0.0]}

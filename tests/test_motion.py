@@ -19,6 +19,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from barrier_checker import certificate_problems
 from exact_checker import is_valid_path, path_violations
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -359,7 +360,7 @@ def test_apply_motions_and_tau_reject_bad_input():
 
 
 # ---------------------------------------------------------------- example worlds
-REQUIRED_EXAMPLES = {"course_example", "forest", "narrow_gap", "bug_trap", "unsolvable"}
+REQUIRED_EXAMPLES = {"course_example", "forest", "narrow_gap", "bug_trap", "unsolvable", "barrier", "needle_gap"}
 
 
 def _examples():
@@ -390,7 +391,18 @@ def test_example_world_loads_and_solvable_ones_are_solved(path):
         _, p = planner.plan(world.qI, world.qG)
         assert p, planner.last_result
         assert is_valid_path(p, r, world.Xmax, world.Ymax, world.obstacles, world.qI, world.qG), path_violations(p, r, world.Xmax, world.Ymax, world.obstacles, world.qI, world.qG)
+        shortest = CircularMobileRobotPathPlanning(r, world.Xmax, world.Ymax, world.obstacles, algorithm="shortest")
+        _, q = shortest.plan(world.qI, world.qG)
+        assert path_violations(q, r, world.Xmax, world.Ymax, world.obstacles, world.qI, world.qG) == []
+        assert shortest.last_result.optimal_length <= shortest.last_result.path_length <= min(planner.last_result.path_length, 1.001 * shortest.last_result.optimal_length)
     else:
+        for algorithm in ("rrt", "shortest"):
+            planner = CircularMobileRobotPathPlanning(r, world.Xmax, world.Ymax, world.obstacles, seed=0, algorithm=algorithm)
+            _, p = planner.plan(world.qI, world.qG)
+            certificate = planner.last_result.certificate
+            assert p == [] and planner.last_result.reason.startswith("no path exists: ")
+            assert certificate_problems(certificate, r, world.Xmax, world.Ymax, world.obstacles, world.qI, world.qG) == []
+    if world.name == "unsolvable":
         # certificate: a chain of pairwise-overlapping C-space disks from below the
         # lowest to above the highest centre position, with qI left and qG right of it
         disks = sorted(world.obstacles, key=lambda o: o[1])
