@@ -6,6 +6,7 @@
     python main.py --world examples/narrow_gap.json --algorithm rrt_connect --shortcut
     python main.py --world examples/needle_gap.json --algorithm shortest   # the exact optimum
     python main.py --world examples/barrier.json   # no path: the proof, drawn
+    python main.py --world examples/forest.json --beside shortest   # RRT and the optimum side by side
     python main.py --two-robots --animate swap.gif   # two robots on a grid (multirobot.py, draw_two_robots.py)
     python main.py --world examples/bug_trap.json --animate run.gif   # tree growing, then the robot
 
@@ -19,7 +20,7 @@ import argparse
 import os
 import signal
 import sys
-from typing import NoReturn, Sequence
+from typing import Any, NoReturn, Sequence
 
 from world_files import COURSE_EXAMPLE, World, load_world
 
@@ -37,6 +38,7 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--algorithm", metavar="NAME", default="rrt", help="planner: rrt (default), rrt_connect, prm or shortest (the exact shortest path)")
     parser.add_argument("--length-tolerance", type=float, default=None, metavar="EPS", help="shortest: the path is at most (1 + EPS) times the optimum (default 1e-3)")
     parser.add_argument("--shortcut", action="store_true", help="shorten the path found by exact shortcutting")
+    parser.add_argument("--beside", metavar="NAME", help="also plan with this algorithm and draw it in a second panel (e.g. shortest)")
     parser.add_argument("--save", metavar="FILE.png", help="save the figure there instead of showing it")
     parser.add_argument("--two-robots", action="store_true", help="plan the two-robot grid example instead (see README)")
     parser.add_argument("--animate", metavar="FILE.gif", help="also write an animation (with --two-robots: of the two robots)")
@@ -68,17 +70,37 @@ def format_path(path: Sequence[Sequence[float]]) -> str:
     return " -> ".join(f"({x!r}, {y!r})" for x, y in path)
 
 
-def _planner_label(args: argparse.Namespace) -> str:
-    """The planner's name for figure titles, e.g. "RRT, pr 0.1" or "PRM + shortcut"."""
-    name = {"rrt": f"RRT, pr {args.pr:g}", "rrt_connect": "RRT-Connect", "prm": "PRM", "shortest": "shortest path"}.get(args.algorithm, args.algorithm)
-    return name + (" + shortcut" if args.shortcut else "")
+def _planner_label(args: argparse.Namespace, algorithm: str) -> str:
+    """The planner's name for figure titles, e.g. "RRT, pr 0.1, seed 0" or "PRM + shortcut, seed 3"."""
+    name = {"rrt": f"RRT, pr {args.pr:g}", "rrt_connect": "RRT-Connect", "prm": "PRM", "shortest": "shortest path"}.get(algorithm, algorithm)
+    return name + (" + shortcut" if args.shortcut else "") + ("" if algorithm == "shortest" else f", seed {args.seed}")
 
 
-def plan_world(world: World, args: argparse.Namespace):
-    """Build the planner for ``world`` from the options and run it; returns (planner, G, p)."""
+def _summary(world: World, result: Any) -> str:
+    """One line on a planning call: the proof's time, or the reason and the effort."""
+    if result.certificate is not None:
+        return f"world {world.name}: no path exists, proved in {1000 * result.seconds:.2f} ms"
+    return f"world {world.name}: {result.reason} after {result.iterations} iterations, {result.seconds:.3f} s, tree of {result.tree_size} vertices"
+
+
+def _panel(ax: Any, world: World, args: argparse.Namespace, algorithm: str, planner: Any, G: Any, p: list) -> None:
+    """One planning call's figure on ``ax``."""
+    from draw_cspace import draw_plan
+
+    result = planner.last_result
+    title = f"{world.name}: {_planner_label(args, algorithm)}" + ("" if p else " (no path exists)" if result.certificate is not None else " (no path)")
+    if p:
+        title += f"\nlength {result.path_length:.4f}" + ("" if result.optimal_length is None else f" (optimum {result.optimal_length:.4f})")
+    graph_label = {"rrt": "RRT tree", "rrt_connect": "RRT-Connect trees", "prm": "roadmap", "shortest": "tangent graph built"}.get(algorithm, "graph")
+    draw_plan(ax, world.robot_radius, world.Xmax, world.Ymax, world.obstacles, world.qI, world.qG, G, p, title=title, certificate=result.certificate, graph_label=graph_label)
+
+
+def plan_world(world: World, args: argparse.Namespace, algorithm: str | None = None):
+    """Build the planner for ``world`` from the options (``algorithm`` overrides
+    ``--algorithm``) and run it; returns (planner, G, p)."""
     from midterm import CircularMobileRobotPathPlanning
 
-    options = {"pr": args.pr, "seed": args.seed, "algorithm": args.algorithm, "shortcut": args.shortcut}
+    options = {"pr": args.pr, "seed": args.seed, "algorithm": algorithm or args.algorithm, "shortcut": args.shortcut}
     if args.max_iterations is not None:
         options["max_iterations"] = args.max_iterations
     if args.time_limit is not None:
@@ -103,13 +125,11 @@ def main(argv: Sequence[str] | None = None) -> int:
             check_animation_target(args.animate)  # before planning: a .mp4 without ffmpeg fails at once
         world = load_world(args.world) if args.world else COURSE_EXAMPLE
         planner, G, p = plan_world(world, args)
+        beside = plan_world(world, args, args.beside) if args.beside else None
     except (ValueError, TypeError) as error:
         _fail(str(error))
     result = planner.last_result
-    if result.certificate is not None:
-        print(f"world {world.name}: no path exists, proved in {1000 * result.seconds:.2f} ms")
-    else:
-        print(f"world {world.name}: {result.reason} after {result.iterations} iterations, {result.seconds:.3f} s, tree of {result.tree_size} vertices")
+    print(_summary(world, result))
     if p:
         optimum = "" if result.optimal_length is None else f", optimum {result.optimal_length:.6f}"
         print(f"path ({len(p)} vertices, length {result.path_length:.4f}{optimum}):")
@@ -134,7 +154,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         matplotlib.use("Agg")
         from animation import write_plan_animation
 
-        title = f"{world.name}: {_planner_label(args)}, seed {args.seed}"
+        title = f"{world.name}: {_planner_label(args, args.algorithm)}"
         write_plan_animation(args.animate, world.robot_radius, world.Xmax, world.Ymax, world.obstacles, world.qI, world.qG, G, p, motions, title=title, progress=sys.stderr)
         print(f"animation saved to {args.animate}")
         if args.save is None:
@@ -145,13 +165,12 @@ def main(argv: Sequence[str] | None = None) -> int:
         matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from draw_cspace import draw_plan
-
-    fig, ax = plt.subplots(figsize=(8, 8 * world.Ymax / world.Xmax + 0.5))
-    seeded = "" if args.algorithm == "shortest" else f", seed {args.seed}"
-    title = f"{world.name}: {_planner_label(args)}{seeded}" + ("" if p else " (no path exists)" if result.certificate is not None else " (no path)")
-    graph_label = {"rrt": "RRT tree", "rrt_connect": "RRT-Connect trees", "prm": "roadmap", "shortest": "tangent graph built"}.get(args.algorithm, "graph")
-    draw_plan(ax, world.robot_radius, world.Xmax, world.Ymax, world.obstacles, world.qI, world.qG, G, p, title=title, certificate=result.certificate, graph_label=graph_label)
+    panels = 1 if beside is None else 2
+    fig, axes = plt.subplots(1, panels, figsize=(8 * panels, 8 * world.Ymax / world.Xmax + 0.5), squeeze=False)
+    _panel(axes[0, 0], world, args, args.algorithm, planner, G, p)
+    if beside is not None:
+        print(f"beside it, {args.beside}: " + _summary(world, beside[0].last_result) + (f", path length {beside[0].last_result.path_length:.4f}" if beside[2] else ""))
+        _panel(axes[0, 1], world, args, args.beside, *beside)
     fig.tight_layout()
     if show:
         plt.show()

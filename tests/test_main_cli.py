@@ -204,3 +204,13 @@ def test_bad_option_values_exit_2_without_traceback(tmp_path):
         done = _main(args + ["--save", str(tmp_path / "x.png")])
         assert done.returncode == 2, (args, done.stderr)
         assert "Traceback" not in done.stderr and done.stderr.strip().splitlines()[-1].startswith("error: "), (args, done.stderr)
+
+
+def test_beside_draws_a_second_planner_on_the_same_world(tmp_path):
+    target = tmp_path / "two.png"
+    done = _main(["--beside", "shortest", "--save", str(target)])
+    assert done.returncode == 0, done.stderr
+    assert "beside it, shortest: world course_example: solved" in done.stdout, done.stdout
+    _assert_png(target)
+    bad = _main(["--beside", "dijkstra", "--save", str(tmp_path / "bad.png")])
+    assert bad.returncode == 2 and "unknown algorithm 'dijkstra'" in bad.stderr
