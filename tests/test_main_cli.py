@@ -210,7 +210,7 @@ def test_beside_draws_a_second_planner_on_the_same_world(tmp_path):
     target = tmp_path / "two.png"
     done = _main(["--beside", "shortest", "--save", str(target)])
     assert done.returncode == 0, done.stderr
-    assert "beside it, shortest: world course_example: solved" in done.stdout, done.stdout
+    assert "beside it, shortest: world course_default: solved" in done.stdout, done.stdout
     _assert_png(target)
     bad = _main(["--beside", "dijkstra", "--save", str(tmp_path / "bad.png")])
     assert bad.returncode == 2 and "unknown algorithm 'dijkstra'" in bad.stderr
