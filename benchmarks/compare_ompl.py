@@ -45,9 +45,7 @@ import argparse
 import gc
 import glob
 import json
-import math
 import os
-import statistics
 import sys
 import time
 from dataclasses import asdict, dataclass, field
@@ -61,8 +59,10 @@ for _path in (HERE, ROOT):
 
 import numpy as np  # noqa: E402
 
+import ompl_side  # noqa: E402
 from exact_check import path_violations  # noqa: E402
 from midterm import CircularMobileRobotPathPlanning  # noqa: E402
+from tables import format_table, plot_ratios, summarize  # noqa: E402
 from world_files import COURSE_EXAMPLE, World, load_world  # noqa: E402
 
 #: pair name -> (keywords for our planner, OMPL planner, our row label, OMPL row label)
@@ -73,9 +73,7 @@ PAIRS: dict[str, tuple[dict[str, Any], str, str, str]] = {
     "shortcut": ({"shortcut": True}, "RRT", "rrt + shortcut", "OMPL RRT + simplify"),
 }
 #: how far OMPL's path ends may be from qI / qG (it copies states; ours must be exact)
-OMPL_ENDPOINT_TOLERANCE = 1e-9
-#: an unsolvable world must return within the time limit plus this fraction
-LIMIT_SLACK = 0.10
+OMPL_ENDPOINT_TOLERANCE = ompl_side.START_GOAL_THRESHOLD
 
 
 @dataclass
@@ -169,247 +167,34 @@ def run_ours(world: World, pair: str, seed: int, args: argparse.Namespace) -> li
 
 
 # --------------------------------------------------------------------------- OMPL
-def import_ompl():
-    """(ob, og, ou) with OMPL's logging off, or None when ``ompl`` does not import."""
-    try:
-        from ompl import base as ob, geometric as og, util as ou
-    except ImportError:
-        return None
-    ou.setLogLevel(ou.LogLevel.LOG_NONE)
-    return ob, og, ou
-
-
-def ompl_validity_function(world: World) -> Callable[[Any], bool]:
-    """A numpy state-validity function, as a Python user of OMPL would write it."""
-    obstacles = np.asarray(world.obstacles, dtype=float).reshape(-1, 3)
-    cx, cy = obstacles[:, 0].copy(), obstacles[:, 1].copy()
-    grown_sq = (obstacles[:, 2] + world.robot_radius) ** 2
-
-    def is_valid(state: Any) -> bool:
-        x, y = state[0], state[1]
-        return bool(np.all((cx - x) ** 2 + (cy - y) ** 2 > grown_sq))
-
-    return is_valid
-
-
 def run_ompl(modules, world: World, pair: str, seed: int, is_valid: Callable[[Any], bool], args: argparse.Namespace) -> list[Record]:
-    """Time OMPL's ``ss.solve()`` once (twice for PRM); every OMPL object is freed on return."""
-    ob, og, ou = modules
-    ou.RNG.setSeed(seed + 1)  # OMPL ignores seed 0
-    r = world.robot_radius
-    space = ob.RealVectorStateSpace(2)
-    bounds = ob.RealVectorBounds(2)
-    bounds.setLow(0, r)
-    bounds.setHigh(0, world.Xmax - r)
-    bounds.setLow(1, r)
-    bounds.setHigh(1, world.Ymax - r)
-    space.setBounds(bounds)
-    ss = og.SimpleSetup(space)
-    ss.setStateValidityChecker(is_valid)
-    start = space.allocState()
-    goal = space.allocState()
-    start[0], start[1] = world.qI[0], world.qI[1]
-    goal[0], goal[1] = world.qG[0], world.qG[1]
-    ss.setStartAndGoalStates(start, goal, 1e-9)
-    si = ss.getSpaceInformation()
-    kind = PAIRS[pair][1]
-    planner = getattr(og, kind)(si)
-    if kind == "RRT":
-        planner.setGoalBias(args.pr)
-    ss.setPlanner(planner)
-    ss.setup()
-
-    def read_path() -> list[tuple[float, float]]:
-        solution = ss.getSolutionPath()
-        return [(solution.getState(i)[0], solution.getState(i)[1]) for i in range(solution.getStateCount())]
-
+    """Time OMPL's ``ss.solve()`` once (twice for PRM); every path goes through the exact check."""
     queries = [(pair, world.qI, world.qG)]
     if pair == "prm":
         queries.append(("prm query", world.qG, world.qI))
+    solves = ompl_side.solve(
+        modules, PAIRS[pair][1], world.robot_radius, world.Xmax, world.Ymax, world.obstacles,
+        [(start, goal) for _, start, goal in queries], seed, args.time_limit,
+        is_valid=is_valid, goal_bias=args.pr, simplify=pair == "shortcut",
+    )
     records = []
-    for number, (row, q_start, q_goal) in enumerate(queries):
-        if number:
-            # a second query on the same roadmap, as OMPL's PRM documentation describes
-            planner.clearQuery()
-            ss.getProblemDefinition().clearSolutionPaths()
-            ss.setStartAndGoalStates(goal, start, 1e-9)
-        gc.collect()
-        began = time.perf_counter()
-        ss.solve(args.time_limit)
-        if pair == "shortcut" and ss.haveExactSolutionPath():
-            ss.simplifySolution()
-        seconds = time.perf_counter() - began
-        solved = bool(ss.haveExactSolutionPath())
-        path = read_path() if solved else []
+    for (row, q_start, q_goal), run in zip(queries, solves):
         violations = []
-        if solved:
-            violations = path_violations(path, r, world.Xmax, world.Ymax, world.obstacles, q_start, q_goal,
-                                         endpoint_tolerance=OMPL_ENDPOINT_TOLERANCE)
+        if run.path:
+            violations = path_violations(run.path, world.robot_radius, world.Xmax, world.Ymax, world.obstacles,
+                                         q_start, q_goal, endpoint_tolerance=OMPL_ENDPOINT_TOLERANCE)
         records.append(Record(
-            world.name, world.solvable is not False, row, "ompl", seed, solved, seconds,
-            polyline_length(path) if solved else 0.0, len(path), violations, str(ss.getLastPlannerStatus()),
+            world.name, world.solvable is not False, row, "ompl", seed, bool(run.path), run.seconds,
+            polyline_length(run.path), len(run.path), violations, run.status,
         ))
-    del planner, si, ss, start, goal, space, bounds
-    gc.collect()
     return records
 
 
-# -------------------------------------------------------------------------- table
-def _median(values: Sequence[float]) -> float:
-    return statistics.median(values) if values else math.nan
-
-
-def _fmt(value: float, digits: int = 4) -> str:
-    if value is None or (isinstance(value, float) and math.isnan(value)):
-        return "-"
-    if value == 0:
-        return "0"
-    if abs(value) >= 100:
-        return f"{value:.1f}"
-    return f"{value:.{digits}g}"
-
-
-def summarize(records: Sequence[Record], worlds: Sequence[World], rows: Sequence[str], time_limit: float) -> list[dict[str, Any]]:
-    """One dict per (world, row, side) with the table's columns; ratios on the 'ours' line."""
-    table = []
-    for world in worlds:
-        lower_bound = math.hypot(world.qG[0] - world.qI[0], world.qG[1] - world.qI[1])
-        for row in rows:
-            stats = {}
-            for side in ("ours", "ompl"):
-                runs = [r for r in records if r.world == world.name and r.row == row and r.side == side]
-                if not runs:
-                    continue
-                solved = [r for r in runs if r.solved]
-                stats[side] = {
-                    "world": world.name,
-                    "solvable": world.solvable is not False,
-                    "row": row,
-                    "side": side,
-                    "planner": (PAIRS[row][2] if side == "ours" else PAIRS[row][3]) if row in PAIRS else
-                               ("prm, 2nd query" if side == "ours" else "OMPL PRM, 2nd query"),
-                    "runs": len(runs),
-                    "solved": len(solved),
-                    "median_seconds": _median([r.seconds for r in runs]),
-                    "median_length": _median([r.length for r in solved]),
-                    "length_over_bound": _median([r.length for r in solved]) / lower_bound if solved and lower_bound > 0 else math.nan,
-                    "violations": sum(1 for r in runs if r.violations),
-                    "time_ratio": math.nan,
-                    "length_ratio": math.nan,
-                    "note": "",
-                }
-            if "ours" in stats and "ompl" in stats and world.solvable is not False:
-                ours, ompl = stats["ours"], stats["ompl"]
-                if ompl["median_seconds"] > 0:
-                    ours["time_ratio"] = ours["median_seconds"] / ompl["median_seconds"]
-                if ompl["solved"] and ours["solved"]:
-                    ours["length_ratio"] = ours["median_length"] / ompl["median_length"]
-            for side, line in stats.items():
-                runs = [r for r in records if r.world == world.name and r.row == row and r.side == side]
-                notes = []
-                if not line["solvable"]:
-                    in_time = sum(1 for r in runs if r.seconds <= time_limit * (1 + LIMIT_SLACK))
-                    notes.append(f"unsolvable: returned within limit+10% in {in_time}/{len(runs)}, "
-                                 f"median {line['median_seconds'] / time_limit:.2f} x limit")
-                    if line["solved"]:
-                        notes.append(f"{line['solved']} 'solutions' (see violations)")
-                else:
-                    late = sum(1 for r in runs if not r.solved and r.seconds > time_limit * (1 + LIMIT_SLACK))
-                    if late:
-                        notes.append(f"{late} unsolved run(s) took more than the time limit + 10%")
-                    if line["solved"] < line["runs"]:
-                        note = f"{line['runs'] - line['solved']} run(s) unsolved"
-                        if side == "ours" and not math.isnan(line["time_ratio"]):
-                            note += " (counted at their time, so the time ratio is a lower bound)"
-                        elif side == "ompl" and "ours" in stats and not math.isnan(stats["ours"]["time_ratio"]):
-                            note += " (counted at their time, so the time ratio is an upper bound)"
-                        notes.append(note)
-                line["note"] = "; ".join(notes)
-                table.append(line)
-    return table
-
-
-COLUMNS = [
-    ("world", "world"), ("planner", "planner"), ("solved", "solved/runs"), ("median_seconds", "median s"),
-    ("median_length", "median length"), ("length_over_bound", "length / straight line"), ("violations", "runs w/ violations"),
-    ("time_ratio", "time ours/OMPL"), ("length_ratio", "length ours/OMPL"), ("note", "note"),
-]
-
-
-def table_cells(line: dict[str, Any]) -> list[str]:
-    cells = []
-    for key, _ in COLUMNS:
-        value = line[key]
-        if key == "solved":
-            cells.append(f"{line['solved']}/{line['runs']}")
-        elif key in ("median_seconds",):
-            cells.append(_fmt(value, 3))
-        elif key in ("median_length", "length_over_bound", "time_ratio", "length_ratio"):
-            cells.append(_fmt(value, 3 if key != "median_length" else 4))
-        else:
-            cells.append(str(value))
-    return cells
-
-
-def format_table(table: Sequence[dict[str, Any]], markdown: bool) -> str:
-    headers = [title for _, title in COLUMNS]
-    rows = [table_cells(line) for line in table]
-    if markdown:
-        out = ["| " + " | ".join(headers) + " |", "|" + "|".join(" --- " for _ in headers) + "|"]
-        out += ["| " + " | ".join(row) + " |" for row in rows]
-        return "\n".join(out)
-    widths = [max(len(h), *(len(r[i]) for r in rows)) if rows else len(h) for i, h in enumerate(headers)]
-    out = ["  ".join(h.ljust(w) for h, w in zip(headers, widths)).rstrip()]
-    out.append("  ".join("-" * w for w in widths))
-    out += ["  ".join(c.ljust(w) for c, w in zip(row, widths)).rstrip() for row in rows]
-    return "\n".join(out)
-
-
-# --------------------------------------------------------------------------- plot
-def plot_ratios(table: Sequence[dict[str, Any]], target: str, seeds: int) -> bool:
-    """Bar chart of time ratios ours / OMPL per world and row (log scale, line at 1.0)."""
-    lines = [l for l in table if l["side"] == "ours" and l["solvable"] and not math.isnan(l["time_ratio"])]
-    if not lines:
-        return False
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    worlds = list(dict.fromkeys(l["world"] for l in lines))
-    rows = list(dict.fromkeys(l["row"] for l in lines))
-    width = 0.8 / len(rows)
-    fig, ax = plt.subplots(figsize=(max(6.0, 1.3 * len(worlds) * max(1, len(rows)) ** 0.5 + 2), 4.5))
-    for j, row in enumerate(rows):
-        xs, ys, picked = [], [], []
-        for i, world in enumerate(worlds):
-            for l in lines:
-                if l["world"] == world and l["row"] == row:
-                    xs.append(i + (j - (len(rows) - 1) / 2) * width)
-                    ys.append(l["time_ratio"])
-                    picked.append(l)
-        bars = ax.bar(xs, ys, width=width * 0.9, label=PAIRS[row][2] if row in PAIRS else row.replace("prm query", "prm, 2nd query"))
-        for bar, y, l in zip(bars, ys, picked):
-            text = f"{y:.3g}" if y >= 10 else f"{y:.2g}"
-            if l["solved"] < l["runs"]:  # ours timed out in some runs: hatch the bar, say how many solved
-                bar.set_hatch("//")
-                text += f"\n({l['solved']}/{l['runs']} solved)"
-            ax.annotate(text, (bar.get_x() + bar.get_width() / 2, y), ha="center",
-                        va="bottom" if y >= 1 else "top", fontsize=7)
-    ax.set_yscale("log")
-    every = [l["time_ratio"] for l in lines] + [1.0]
-    ax.set_ylim(min(every) / 2.5, max(every) * 3.0)  # room for the labels
-    ax.axhline(1.0, color="k", linewidth=1)
-    ax.set_xticks(range(len(worlds)))
-    ax.set_xticklabels(worlds, rotation=20, ha="right")
-    ax.set_ylabel("median plan time, ours / OMPL (log)")
-    ax.set_title(f"Below 1: this package is faster (median of {seeds} seeds per side)")
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    os.makedirs(os.path.dirname(os.path.abspath(target)), exist_ok=True)
-    fig.savefig(target, dpi=110)
-    plt.close(fig)
-    return True
+def row_label(row: str, side: str) -> str:
+    """The planner's name in the tables for a row and side."""
+    if row == "prm query":
+        return "prm, 2nd query" if side == "ours" else "OMPL PRM, 2nd query"
+    return PAIRS[row][2] if side == "ours" else PAIRS[row][3]
 
 
 # --------------------------------------------------------------------------- main
@@ -446,7 +231,7 @@ def replay(args: argparse.Namespace) -> int:
     except ValueError as error:
         raise SystemExit(f"error: {error}")
     rows = list(dict.fromkeys(r.row for r in records))
-    table = summarize(records, worlds, rows, float(old["time_limit"]))
+    table = summarize(records, worlds, rows, float(old["time_limit"]), row_label)
     print(format_table(table, args.markdown))
     if args.plot and any(r.side == "ompl" for r in records) and plot_ratios(table, args.plot, int(old["seeds"])):
         print(f"ratio chart saved to {args.plot}", file=sys.stderr)
@@ -472,7 +257,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         print(f"note: skipping pair {name!r}: the package does not support {PAIRS[name][0]} ({why})", file=sys.stderr)
     if not pairs:
         raise SystemExit("error: none of the requested planner pairs is supported")
-    modules = None if args.no_ompl else import_ompl()
+    modules = None if args.no_ompl else ompl_side.import_ompl()
     if modules is None:
         print("note: OMPL is not " + ("used (--no-ompl)" if args.no_ompl else
               "installed (pip install -r requirements-bench.txt)") + ": timing this package only", file=sys.stderr)
@@ -501,7 +286,7 @@ def main(argv: Sequence[str] | None = None) -> int:
                     new = run_ours(world, pair, seed, args)
                 else:
                     if world.name not in validity:
-                        validity[world.name] = ompl_validity_function(world)
+                        validity[world.name] = ompl_side.validity_function(world.robot_radius, world.obstacles)
                     new = run_ompl(modules, world, pair, seed, validity[world.name], args)
                 records += new
                 done += 1
@@ -515,7 +300,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         rows.append(pair)
         if pair == "prm":
             rows.append("prm query")
-    table = summarize(records, worlds, rows, args.time_limit)
+    table = summarize(records, worlds, rows, args.time_limit, row_label)
     print(format_table(table, args.markdown))
     if modules is None:
         print("\n(OMPL not installed: no ratios)")

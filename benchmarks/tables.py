@@ -1,0 +1,184 @@
+"""The benchmark's tables and chart, from its run records (see :mod:`compare_ompl`).
+
+Every function here reads records (objects with the attributes of
+``compare_ompl.Record``) and computes nothing by running planners, so ``--from-json``
+reproduces every table from a saved run. ``label(row, side)`` names a table row's planner.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import statistics
+from typing import Any, Callable, Sequence
+
+__all__ = ["summarize", "format_table", "render", "plot_ratios", "LIMIT_SLACK"]
+
+#: an unsolvable world must return within the time limit plus this fraction
+LIMIT_SLACK = 0.10
+
+Label = Callable[[str, str], str]
+
+
+def median(values: Sequence[float]) -> float:
+    """The median, NaN for no values."""
+    return statistics.median(values) if values else math.nan
+
+
+def fmt(value: float | None, digits: int = 4) -> str:
+    """A number for a table cell: '-' for None/NaN, 1 decimal from 100 on, else ``digits`` significant."""
+    if value is None or (isinstance(value, float) and math.isnan(value)):
+        return "-"
+    if value == 0:
+        return "0"
+    if abs(value) >= 100:
+        return f"{value:.1f}"
+    return f"{value:.{digits}g}"
+
+
+def render(headers: Sequence[str], rows: Sequence[Sequence[str]], markdown: bool) -> str:
+    """A table as Markdown, or as plain text with padded columns."""
+    if markdown:
+        out = ["| " + " | ".join(headers) + " |", "|" + "|".join(" --- " for _ in headers) + "|"]
+        out += ["| " + " | ".join(c.replace("|", "\\|") for c in row) + " |" for row in rows]
+        return "\n".join(out)
+    widths = [max(len(h), *(len(r[i]) for r in rows)) if rows else len(h) for i, h in enumerate(headers)]
+    out = ["  ".join(h.ljust(w) for h, w in zip(headers, widths)).rstrip()]
+    out.append("  ".join("-" * w for w in widths))
+    out += ["  ".join(c.ljust(w) for c, w in zip(row, widths)).rstrip() for row in rows]
+    return "\n".join(out)
+
+
+# ------------------------------------------------------------------ the main table
+def summarize(records: Sequence[Any], worlds: Sequence[Any], rows: Sequence[str], time_limit: float,
+              label: Label) -> list[dict[str, Any]]:
+    """One dict per (world, row, side) with the table's columns; ratios on the 'ours' line."""
+    table = []
+    for world in worlds:
+        lower_bound = math.hypot(world.qG[0] - world.qI[0], world.qG[1] - world.qI[1])
+        for row in rows:
+            stats = {}
+            for side in ("ours", "ompl"):
+                runs = [r for r in records if r.world == world.name and r.row == row and r.side == side]
+                if not runs:
+                    continue
+                solved = [r for r in runs if r.solved]
+                stats[side] = {
+                    "world": world.name,
+                    "solvable": world.solvable is not False,
+                    "row": row,
+                    "side": side,
+                    "planner": label(row, side),
+                    "runs": len(runs),
+                    "solved": len(solved),
+                    "median_seconds": median([r.seconds for r in runs]),
+                    "median_length": median([r.length for r in solved]),
+                    "length_over_bound": median([r.length for r in solved]) / lower_bound if solved and lower_bound > 0 else math.nan,
+                    "violations": sum(1 for r in runs if r.violations),
+                    "time_ratio": math.nan,
+                    "length_ratio": math.nan,
+                    "note": "",
+                }
+            if "ours" in stats and "ompl" in stats and world.solvable is not False:
+                ours, ompl = stats["ours"], stats["ompl"]
+                if ompl["median_seconds"] > 0:
+                    ours["time_ratio"] = ours["median_seconds"] / ompl["median_seconds"]
+                if ompl["solved"] and ours["solved"]:
+                    ours["length_ratio"] = ours["median_length"] / ompl["median_length"]
+            for side, line in stats.items():
+                runs = [r for r in records if r.world == world.name and r.row == row and r.side == side]
+                notes = []
+                if not line["solvable"]:
+                    in_time = sum(1 for r in runs if r.seconds <= time_limit * (1 + LIMIT_SLACK))
+                    notes.append(f"unsolvable: returned within limit+10% in {in_time}/{len(runs)}, "
+                                 f"median {line['median_seconds'] / time_limit:.2f} x limit")
+                    if line["solved"]:
+                        notes.append(f"{line['solved']} 'solutions' (see violations)")
+                else:
+                    late = sum(1 for r in runs if not r.solved and r.seconds > time_limit * (1 + LIMIT_SLACK))
+                    if late:
+                        notes.append(f"{late} unsolved run(s) took more than the time limit + 10%")
+                    if line["solved"] < line["runs"]:
+                        note = f"{line['runs'] - line['solved']} run(s) unsolved"
+                        if side == "ours" and not math.isnan(line["time_ratio"]):
+                            note += " (counted at their time, so the time ratio is a lower bound)"
+                        elif side == "ompl" and "ours" in stats and not math.isnan(stats["ours"]["time_ratio"]):
+                            note += " (counted at their time, so the time ratio is an upper bound)"
+                        notes.append(note)
+                line["note"] = "; ".join(notes)
+                table.append(line)
+    return table
+
+
+COLUMNS = [
+    ("world", "world"), ("planner", "planner"), ("solved", "solved/runs"), ("median_seconds", "median s"),
+    ("median_length", "median length"), ("length_over_bound", "length / straight line"), ("violations", "runs w/ violations"),
+    ("time_ratio", "time ours/OMPL"), ("length_ratio", "length ours/OMPL"), ("note", "note"),
+]
+
+
+def table_cells(line: dict[str, Any]) -> list[str]:
+    cells = []
+    for key, _ in COLUMNS:
+        value = line[key]
+        if key == "solved":
+            cells.append(f"{line['solved']}/{line['runs']}")
+        elif key in ("median_seconds",):
+            cells.append(fmt(value, 3))
+        elif key in ("median_length", "length_over_bound", "time_ratio", "length_ratio"):
+            cells.append(fmt(value, 3 if key != "median_length" else 4))
+        else:
+            cells.append(str(value))
+    return cells
+
+
+def format_table(table: Sequence[dict[str, Any]], markdown: bool) -> str:
+    """The main table (one line per world, planner and side)."""
+    return render([title for _, title in COLUMNS], [table_cells(line) for line in table], markdown)
+
+
+# --------------------------------------------------------------------------- plot
+def plot_ratios(table: Sequence[dict[str, Any]], target: str, seeds: int) -> bool:
+    """Bar chart of time ratios ours / OMPL per world and row (log scale, line at 1.0)."""
+    lines = [l for l in table if l["side"] == "ours" and l["solvable"] and not math.isnan(l["time_ratio"])]
+    if not lines:
+        return False
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    worlds = list(dict.fromkeys(l["world"] for l in lines))
+    rows = list(dict.fromkeys(l["row"] for l in lines))
+    width = 0.8 / len(rows)
+    fig, ax = plt.subplots(figsize=(max(6.0, 1.3 * len(worlds) * max(1, len(rows)) ** 0.5 + 2), 4.5))
+    for j, row in enumerate(rows):
+        xs, ys, picked = [], [], []
+        for i, world in enumerate(worlds):
+            for l in lines:
+                if l["world"] == world and l["row"] == row:
+                    xs.append(i + (j - (len(rows) - 1) / 2) * width)
+                    ys.append(l["time_ratio"])
+                    picked.append(l)
+        bars = ax.bar(xs, ys, width=width * 0.9, label=picked[0]["planner"])
+        for bar, y, l in zip(bars, ys, picked):
+            text = f"{y:.3g}" if y >= 10 else f"{y:.2g}"
+            if l["solved"] < l["runs"]:  # ours timed out in some runs: hatch the bar, say how many solved
+                bar.set_hatch("//")
+                text += f"\n({l['solved']}/{l['runs']} solved)"
+            ax.annotate(text, (bar.get_x() + bar.get_width() / 2, y), ha="center",
+                        va="bottom" if y >= 1 else "top", fontsize=7)
+    ax.set_yscale("log")
+    every = [l["time_ratio"] for l in lines] + [1.0]
+    ax.set_ylim(min(every) / 2.5, max(every) * 3.0)  # room for the labels
+    ax.axhline(1.0, color="k", linewidth=1)
+    ax.set_xticks(range(len(worlds)))
+    ax.set_xticklabels(worlds, rotation=20, ha="right")
+    ax.set_ylabel("median plan time, ours / OMPL (log)")
+    ax.set_title(f"Below 1: this package is faster (median of {seeds} seeds per side)")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    os.makedirs(os.path.dirname(os.path.abspath(target)), exist_ok=True)
+    fig.savefig(target, dpi=110)
+    plt.close(fig)
+    return True
