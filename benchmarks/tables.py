@@ -12,10 +12,19 @@ import os
 import statistics
 from typing import Any, Callable, Sequence
 
-__all__ = ["summarize", "format_table", "render", "plot_ratios", "LIMIT_SLACK"]
+__all__ = [
+    "summarize", "format_table", "render", "plot_ratios", "LIMIT_SLACK",
+    "length_table", "anchor_table", "certificate_table", "held_out_table", "decision_cost_table",
+]
 
 #: an unsolvable world must return within the time limit plus this fraction
 LIMIT_SLACK = 0.10
+#: a path shorter than the optimum by more than this fraction contradicts the optimum
+BELOW_OPTIMUM = 1e-9
+#: target: find_barrier on a held-out world (ms)
+HELD_OUT_TARGET_MS = 50.0
+#: target: find_barrier over our rrt's plan time on a solvable world
+DECISION_SHARE_TARGET = 0.05
 
 Label = Callable[[str, str], str]
 
@@ -94,7 +103,14 @@ def summarize(records: Sequence[Any], worlds: Sequence[Any], rows: Sequence[str]
                                  f"median {line['median_seconds'] / time_limit:.2f} x limit")
                     if line["solved"]:
                         notes.append(f"{line['solved']} 'solutions' (see violations)")
+                    certified = [r for r in runs if getattr(r, "certificate", "")]
+                    if certified:
+                        bad = sum(1 for r in certified if getattr(r, "certificate_problems", []))
+                        notes.append(f"'no path exists' certified in {len(certified)}/{len(runs)}"
+                                     + (f", {bad} certificate(s) FAIL the check" if bad else ""))
                 else:
+                    if any(getattr(r, "certificate", "") for r in runs):
+                        notes.append("WRONG: 'no path exists' on a world marked solvable")
                     late = sum(1 for r in runs if not r.solved and r.seconds > time_limit * (1 + LIMIT_SLACK))
                     if late:
                         notes.append(f"{late} unsolved run(s) took more than the time limit + 10%")
@@ -135,6 +151,164 @@ def table_cells(line: dict[str, Any]) -> list[str]:
 def format_table(table: Sequence[dict[str, Any]], markdown: bool) -> str:
     """The main table (one line per world, planner and side)."""
     return render([title for _, title in COLUMNS], [table_cells(line) for line in table], markdown)
+
+
+# ------------------------------------------------------------- path length / optimum
+def _solvable(world: Any) -> bool:
+    return world.solvable is not False
+
+
+def _sides_present(records: Sequence[Any], rows: Sequence[str]) -> list[tuple[str, str]]:
+    present = {(r.row, r.side) for r in records}
+    return [(row, side) for row in rows for side in ("ours", "ompl") if (row, side) in present]
+
+
+def length_table(records: Sequence[Any], worlds: Sequence[Any], optima: dict[str, dict], rows: Sequence[str],
+                 label: Label) -> tuple[list[str], list[list[str]]]:
+    """Per solvable world with an optimum: the optimum and each planner's median length / optimum.
+
+    A cell is the median over solved runs (``(k/n)`` when k of n runs solved, ``-`` when
+    none); the note names any violation-free path shorter than the optimum (which would
+    contradict it).
+    """
+    columns = _sides_present(records, rows)
+    headers = ["world", "optimum"] + [label(row, side) for row, side in columns] + ["note"]
+    out = []
+    for world in worlds:
+        optimum = (optima.get(world.name) or {}).get("optimal_length")
+        if not _solvable(world) or not optimum:
+            continue
+        cells, notes = [world.name, fmt(optimum, 6)], []
+        for row, side in columns:
+            runs = [r for r in records if r.world == world.name and r.row == row and r.side == side]
+            solved = [r for r in runs if r.solved]
+            cell = fmt(median([r.length for r in solved]) / optimum, 4) if solved else "-"
+            if runs and len(solved) < len(runs):
+                cell += f" ({len(solved)}/{len(runs)})"
+            cells.append(cell if runs else "")
+            below = [r.length for r in solved if not r.violations and r.length < optimum * (1 - BELOW_OPTIMUM)]
+            if below:
+                notes.append(f"{label(row, side)}: a free path of length {min(below):.12g} < optimum")
+        out.append(cells + ["; ".join(notes)])
+    return headers, out
+
+
+def anchor_table(records: Sequence[Any], worlds: Sequence[Any], optima: dict[str, dict], anchor_rows: Sequence[str],
+                 anchor_seconds: float, label: Label) -> tuple[list[str], list[list[str]]]:
+    """Our exact optimum and ``shortest`` next to OMPL's optimising planners (exact motion validator)."""
+    headers = ["world", "planner", "solved/runs", "median s", "median length", "median length / optimum",
+               "best length / optimum", "runs w/ violations", "median motion checks", "note"]
+    out = []
+    for world in worlds:
+        if not _solvable(world):
+            continue
+        optimum = (optima.get(world.name) or {}).get("optimal_length")
+        lines = [("shortest", "ours")] + [(row, "ompl") for row in anchor_rows]
+        for row, side in lines:
+            runs = [r for r in records if r.world == world.name and r.row == row and r.side == side]
+            if not runs:
+                continue
+            solved = [r for r in runs if r.solved]
+            lengths = [r.length for r in solved]
+            notes = []
+            if side == "ompl":
+                early = sum(1 for r in runs if r.seconds < 0.9 * anchor_seconds)
+                if early:
+                    notes.append(f"{early} run(s) stopped before {anchor_seconds:g} s")
+            out.append([
+                world.name, label(row, side), f"{len(solved)}/{len(runs)}", fmt(median([r.seconds for r in runs]), 3),
+                fmt(median(lengths), 6),
+                fmt(median(lengths) / optimum, 5) if lengths and optimum else "-",
+                fmt(min(lengths) / optimum, 5) if lengths and optimum else "-",
+                str(sum(1 for r in runs if r.violations)),
+                f"{median([r.motion_checks for r in runs]):.0f}" if side == "ompl" else "",
+                "; ".join(notes),
+            ])
+    return headers, out
+
+
+# ------------------------------------------------------------- deciding "no path"
+def _ms(seconds: Sequence[float]) -> float:
+    return 1000.0 * median(seconds)
+
+
+def _check_cell(decision: Any) -> str:
+    if not decision.found:
+        return ""
+    if not decision.problems:
+        return "ok"
+    more = f" (+{len(decision.problems) - 1} more)" if len(decision.problems) > 1 else ""
+    return "FAILS: " + decision.problems[0] + more
+
+
+def certificate_table(decisions: Sequence[Any], records: Sequence[Any], time_limit: float) -> tuple[list[str], list[list[str]]]:
+    """Per world file marked unsolvable: find_barrier's time and certificate, and what our rrt and OMPL's RRT did."""
+    headers = ["world", "obstacles", "find_barrier ms", "chain length", "certificate check", "our rrt",
+               "OMPL RRT", "certificate"]
+    out = []
+    for d in decisions:
+        if d.held_out or d.solvable is not False:
+            continue
+        ours = [r for r in records if r.world == d.world and r.row == "rrt" and r.side == "ours"]
+        ompl = [r for r in records if r.world == d.world and r.row == "rrt" and r.side == "ompl"]
+        ours_cell = ""
+        if ours:
+            certified = sum(1 for r in ours if r.certificate and not r.certificate_problems)
+            ours_cell = f"{fmt(_ms([r.seconds for r in ours]), 3)} ms, certified {certified}/{len(ours)}"
+            if any(r.solved for r in ours):
+                ours_cell += f", {sum(1 for r in ours if r.solved)} 'paths'"
+        ompl_cell = ""
+        if ompl:
+            solved = [r for r in ompl if r.solved]
+            ompl_cell = (f"no path in {len(ompl) - len(solved)}/{len(ompl)}, median {median([r.seconds for r in ompl]):.3g} s "
+                         f"(limit {time_limit:g} s)")
+            if solved:
+                bad = sum(1 for r in solved if r.violations)
+                ompl_cell += f"; {len(solved)} 'paths', {bad} with exact violations"
+        out.append([
+            d.world, str(d.obstacles), fmt(_ms(d.seconds), 3), str(d.chain_length) if d.found else "-",
+            _check_cell(d) if d.found else "NO CERTIFICATE (world marked unsolvable)", ours_cell, ompl_cell, d.certificate,
+        ])
+    return headers, out
+
+
+def held_out_table(decisions: Sequence[Any]) -> tuple[list[str], list[list[str]]]:
+    """Per size of held-out world: certificates found and checked, and find_barrier's time (median per world)."""
+    headers = ["obstacles", "worlds", "certified", "certificate check ok", "median ms", "max ms", "median chain length",
+               f"< {HELD_OUT_TARGET_MS:g} ms"]
+    out = []
+    sizes = sorted({d.obstacles for d in decisions if d.held_out})
+    for n in sizes:
+        group = [d for d in decisions if d.held_out and d.obstacles == n]
+        per_world = [_ms(d.seconds) for d in group]
+        found = [d for d in group if d.found]
+        out.append([
+            str(n), str(len(group)), f"{len(found)}/{len(group)}", f"{sum(1 for d in found if not d.problems)}/{len(group)}",
+            fmt(median(per_world), 3), fmt(max(per_world), 3),
+            fmt(median([d.chain_length for d in found]), 4) if found else "-",
+            "yes" if max(per_world) < HELD_OUT_TARGET_MS else "NO",
+        ])
+    return headers, out
+
+
+def decision_cost_table(decisions: Sequence[Any], records: Sequence[Any]) -> tuple[list[str], list[list[str]]]:
+    """Per solvable world file: find_barrier's time against our rrt's median plan time (which includes it)."""
+    headers = ["world", "obstacles", "find_barrier ms", "answer", "our rrt median plan ms", "decision / plan",
+               f"<= {100 * DECISION_SHARE_TARGET:g} %"]
+    out = []
+    for d in decisions:
+        if d.held_out or d.solvable is False:
+            continue
+        ours = [r.seconds for r in records if r.world == d.world and r.row == "rrt" and r.side == "ours"]
+        decision_ms, plan_ms = _ms(d.seconds), _ms(ours)
+        share = decision_ms / plan_ms if ours and plan_ms > 0 else math.nan
+        out.append([
+            d.world, str(d.obstacles), fmt(decision_ms, 3),
+            "WRONG: a certificate on a solvable world" if d.found else "path exists (None)",
+            fmt(plan_ms, 3) if ours else "-", f"{100 * share:.2g} %" if not math.isnan(share) else "-",
+            ("yes" if share <= DECISION_SHARE_TARGET else "NO") if not math.isnan(share) else "",
+        ])
+    return headers, out
 
 
 # --------------------------------------------------------------------------- plot
