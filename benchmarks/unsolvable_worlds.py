@@ -73,7 +73,9 @@ def held_out_world(n_obstacles: int, seed: int, kind: str | None = None) -> Worl
 
     Returns:
         A :class:`world_files.World` with ``solvable=False`` and ``extra`` holding
-        ``{"held_out": {"n": ..., "seed": ..., "kind": ...}}``. The box side grows like
+        ``{"held_out": {"n": ..., "seed": ..., "kind": ...}, "barrier": chain}``, the
+        barrier as a certificate chain (obstacle indices, and for a wall the walls it
+        joins) that :mod:`certificate_check` accepts. The box side grows like
         sqrt(n) so that the forest's density is about the same at every size.
 
     Raises:
@@ -100,7 +102,12 @@ def held_out_world(n_obstacles: int, seed: int, kind: str | None = None) -> Worl
         free = ((np.hypot(*(draw[:, :2] - q_start).T) > reach) & (np.hypot(*(draw[:, :2] - q_goal).T) > reach))
         forest = np.vstack([forest, draw[free]])
     obstacles = np.vstack([barrier, forest[: n_obstacles - len(barrier)]])
-    obstacles = obstacles[rng.permutation(len(obstacles))]
+    order = rng.permutation(len(obstacles))
+    obstacles = obstacles[order]
+    where = np.argsort(order)  # where[k]: the new index of stacked row k
+    chain: list = [int(where[k]) for k in range(len(barrier))]
+    if kind == "wall":
+        chain = ["bottom"] + chain + ["top"]
     return World(
         name=f"held_out_{kind}_{n_obstacles}_s{seed}",
         robot_radius=ROBOT_RADIUS,
@@ -111,10 +118,30 @@ def held_out_world(n_obstacles: int, seed: int, kind: str | None = None) -> Worl
         qG=(float(q_goal[0]), float(q_goal[1])),
         solvable=False,
         note=f"random forest plus a {kind} of {len(barrier)} overlapping disks separating qI from qG",
-        extra={"held_out": {"n": n_obstacles, "seed": seed, "kind": kind}},
+        extra={"held_out": {"n": n_obstacles, "seed": seed, "kind": kind}, "barrier": chain},
     )
 
 
 def held_out_worlds(per_size: int, sizes: tuple[int, ...] = HELD_OUT_SIZES) -> list[World]:
     """``per_size`` worlds (seeds 0 .. per_size - 1) for each size in ``sizes``."""
     return [held_out_world(n, seed) for n in sizes for seed in range(per_size)]
+
+
+def _self_check() -> None:
+    """Each world's own barrier passes the benchmark's certificate check, and qI, qG are free."""
+    from certificate_check import certificate_problems
+
+    for world in held_out_worlds(2):
+        obstacles = np.asarray(world.obstacles)
+        for q in (world.qI, world.qG):
+            assert np.all(np.hypot(*(obstacles[:, :2] - q).T) > obstacles[:, 2] + world.robot_radius), world.name
+        problems = certificate_problems(world.extra["barrier"], world.robot_radius, world.Xmax, world.Ymax,
+                                        world.obstacles, world.qI, world.qG)
+        assert not problems, (world.name, problems)
+        assert len(world.obstacles) == world.extra["held_out"]["n"]
+    assert held_out_world(100, 0).obstacles == held_out_world(100, 0).obstacles  # reproducible
+
+
+if __name__ == "__main__":
+    _self_check()
+    print("unsolvable_worlds: self-check passed")
