@@ -175,8 +175,12 @@ def length_table(records: Sequence[Any], worlds: Sequence[Any], optima: dict[str
     headers = ["world", "optimum"] + [label(row, side) for row, side in columns] + ["note"]
     out = []
     for world in worlds:
-        optimum = (optima.get(world.name) or {}).get("optimal_length")
-        if not _solvable(world) or not optimum:
+        if not _solvable(world) or world.name not in optima:
+            continue
+        optimum = optima[world.name].get("optimal_length")
+        if not optimum:
+            out.append([world.name, "-"] + [""] * len(columns)
+                       + [f"no optimum from the shortest run: {optima[world.name].get('reason', '')}"])
             continue
         cells, notes = [world.name, fmt(optimum, 6)], []
         for row, side in columns:
