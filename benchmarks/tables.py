@@ -186,7 +186,7 @@ def length_table(records: Sequence[Any], worlds: Sequence[Any], optima: dict[str
         for row, side in columns:
             runs = [r for r in records if r.world == world.name and r.row == row and r.side == side]
             solved = [r for r in runs if r.solved]
-            cell = fmt(median([r.length for r in solved]) / optimum, 4) if solved else "-"
+            cell = fmt(median([r.length for r in solved]) / optimum, 5) if solved else "-"
             if runs and len(solved) < len(runs):
                 cell += f" ({len(solved)}/{len(runs)})"
             cells.append(cell if runs else "")
