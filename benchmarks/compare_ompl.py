@@ -47,7 +47,8 @@ Before the planner runs:
 - the optimum of every solvable world: ``last_result.optimal_length`` of one untimed
   ``algorithm="shortest"`` run (seed 0);
 - ``find_barrier(r, X, Y, obstacles, qI, qG)`` timed ``--barrier-repeats`` times
-  (median reported) on every world, and on ``--held-out N`` random worlds per size of
+  (median reported; ``gc.collect()`` before each call, as for the planners; one untimed
+  call on the course's example first) on every world, and on ``--held-out N`` random worlds per size of
   100, 500 and 1500 obstacles that are unsolvable by construction
   (:mod:`unsolvable_worlds`: a forest plus a closed ring of disks around qG or a wall
   of disks across the box).
@@ -363,7 +364,8 @@ def report(records: Sequence[Record], worlds: Sequence[World], rows: Sequence[st
     anchor_rows = [row for row in rows if row in ANCHORS]
     section(f"optimal planning: ours shortest vs OMPL RRT* / BIT* for {anchor_time:g} s, exact motion validator",
             anchor_table(records, worlds, optima, anchor_rows, anchor_time, row_label)
-            if anchor_rows or any(r.row == "shortest" for r in records) else None, notes.get("anchors", ""))
+            if anchor_rows or any(r.row == "shortest" for r in records) else None,
+            notes.get("anchors", "neither shortest nor rrtstar / bitstar ran"))
     why = notes.get("find_barrier", "")
     section("no path exists: find_barrier certificates on the unsolvable worlds",
             certificate_table(decisions, records, time_limit) if decisions else None, why or "no world marked unsolvable")
@@ -468,6 +470,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         notes["find_barrier"] = f"the package has no find_barrier ({FIND_BARRIER_MISSING})"
         print(f"note: skipping the certificate tables: {notes['find_barrier']}", file=sys.stderr)
     else:
+        # one untimed call first: the process's first call pays one-off costs (~20 ms measured)
+        find_barrier(COURSE_EXAMPLE.robot_radius, COURSE_EXAMPLE.Xmax, COURSE_EXAMPLE.Ymax, COURSE_EXAMPLE.obstacles,
+                     COURSE_EXAMPLE.qI, COURSE_EXAMPLE.qG)
         for world, is_held_out in [(w, False) for w in worlds] + [(w, True) for w in held_out]:
             decision = time_decision(world, args.barrier_repeats, held_out=is_held_out)
             decisions.append(decision)

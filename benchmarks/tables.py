@@ -236,6 +236,13 @@ def _ms(seconds: Sequence[float]) -> float:
     return 1000.0 * median(seconds)
 
 
+def _shorten(text: str, limit: int = 160) -> str:
+    """``text`` cut in the middle to about ``limit`` characters (a 170-disk chain is a page)."""
+    if len(text) <= limit:
+        return text
+    return text[: limit - 70] + " ... " + text[-65:]
+
+
 def _check_cell(decision: Any) -> str:
     if not decision.found:
         return ""
@@ -246,7 +253,9 @@ def _check_cell(decision: Any) -> str:
 
 
 def certificate_table(decisions: Sequence[Any], records: Sequence[Any], time_limit: float) -> tuple[list[str], list[list[str]]]:
-    """Per world file marked unsolvable: find_barrier's time and certificate, and what our rrt and OMPL's RRT did."""
+    """Per world file marked unsolvable: find_barrier's time and certificate (its sentence shortened
+    past 160 characters; the whole of it and the chain are in the --json file), and what our rrt
+    and OMPL's RRT did there."""
     headers = ["world", "obstacles", "find_barrier ms", "chain length", "certificate check", "our rrt",
                "OMPL RRT", "certificate"]
     out = []
@@ -271,7 +280,8 @@ def certificate_table(decisions: Sequence[Any], records: Sequence[Any], time_lim
                 ompl_cell += f"; {len(solved)} 'paths', {bad} with exact violations"
         out.append([
             d.world, str(d.obstacles), fmt(_ms(d.seconds), 3), str(d.chain_length) if d.found else "-",
-            _check_cell(d) if d.found else "NO CERTIFICATE (world marked unsolvable)", ours_cell, ompl_cell, d.certificate,
+            _check_cell(d) if d.found else "NO CERTIFICATE (world marked unsolvable)", ours_cell, ompl_cell,
+            _shorten(d.certificate),
         ])
     return headers, out
 
