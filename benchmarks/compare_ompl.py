@@ -392,8 +392,8 @@ def build_parser() -> argparse.ArgumentParser:
                         help="seconds of OMPL RRT* / BIT* per run (rows rrtstar, bitstar; default 1)")
     parser.add_argument("--held-out", type=int, default=3, metavar="N",
                         help="random unsolvable worlds per size (100, 500, 1500 obstacles) for find_barrier (default 3; 0: none)")
-    parser.add_argument("--barrier-repeats", type=int, default=5,
-                        help="timed find_barrier calls per world (default 5; the median is reported)")
+    parser.add_argument("--barrier-repeats", type=int, default=7,
+                        help="timed find_barrier calls per world (default 7; the median is reported)")
     parser.add_argument("--unsolvable-all", action="store_true",
                         help="run every pair on unsolvable worlds too (default: the rrt pair only)")
     parser.add_argument("--no-ompl", action="store_true", help="time this package only")

@@ -186,7 +186,7 @@ def length_table(records: Sequence[Any], worlds: Sequence[Any], optima: dict[str
         for row, side in columns:
             runs = [r for r in records if r.world == world.name and r.row == row and r.side == side]
             solved = [r for r in runs if r.solved]
-            cell = fmt(median([r.length for r in solved]) / optimum, 5) if solved else "-"
+            cell = fmt(median([r.length for r in solved]) / optimum, 6) if solved else "-"
             if runs and len(solved) < len(runs):
                 cell += f" ({len(solved)}/{len(runs)})"
             cells.append(cell if runs else "")
@@ -222,8 +222,8 @@ def anchor_table(records: Sequence[Any], worlds: Sequence[Any], optima: dict[str
             out.append([
                 world.name, label(row, side), f"{len(solved)}/{len(runs)}", fmt(median([r.seconds for r in runs]), 3),
                 fmt(median(lengths), 6),
-                fmt(median(lengths) / optimum, 5) if lengths and optimum else "-",
-                fmt(min(lengths) / optimum, 5) if lengths and optimum else "-",
+                fmt(median(lengths) / optimum, 6) if lengths and optimum else "-",
+                fmt(min(lengths) / optimum, 6) if lengths and optimum else "-",
                 str(sum(1 for r in runs if r.violations)),
                 f"{median([r.motion_checks for r in runs]):.0f}" if side == "ompl" else "",
                 "; ".join(notes),
