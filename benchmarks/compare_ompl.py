@@ -3,7 +3,7 @@
 
     python benchmarks/compare_ompl.py                        # examples/*.json
     python benchmarks/compare_ompl.py ../shared/scenarios/*.json --seeds 5
-    python benchmarks/compare_ompl.py W.json --planners rrt shortcut --markdown
+    python benchmarks/compare_ompl.py W.json --planners rrt shortest --markdown
 
 For each world and each seed 0 .. N-1, every planner pair runs once per side, the two
 sides ALTERNATING (ours first on even seeds, OMPL first on odd ones) so that drift of the
@@ -16,27 +16,65 @@ is skipped with a note):
 - ``prm``: ``algorithm="prm"`` vs ``PRM``: the first query, and (row ``prm query``) a
   second query qG -> qI on the same planner object, after the roadmap exists;
 - ``shortcut``: ``shortcut=True`` vs ``RRT`` followed by ``ss.simplifySolution()``
-  (timed together); compare the path lengths and their excess over |qG - qI|.
+  (timed together); compare the path lengths and their excess over |qG - qI|;
+- ``shortest``: ``algorithm="shortest"`` (the exact optimum) vs ``RRT``'s time to its
+  first, non-optimal path.
+
+OMPL-only rows (``--planners`` names ``rrtstar``, ``bitstar``; solvable worlds; after the
+pairs of each seed): ``RRTstar`` and ``BITstar`` for ``--anchor-time`` seconds (default 1)
+with an EXACT motion validator (:func:`ompl_side.exact_motion_validator`, a Python
+``ob.MotionValidator`` subclass: analytic segment-to-disk distances, rational arithmetic
+when borderline) and ``PathLengthOptimizationObjective``; they refine until the time is
+up. They anchor the optimal-planning table.
 
 Timing: ours times only ``plan()`` (the constructor is set-up); OMPL times only
 ``ss.solve()`` (plus ``simplifySolution()`` for the shortcut pair; ``ss.setup()`` is
 set-up). OMPL is used as a Python user would: ``RealVectorStateSpace(2)`` with bounds
 [r, X - r] x [r, Y - r], a numpy state-validity function over the obstacle arrays, its
-default (sampled) motion validator, start/goal threshold 1e-9, ``ou.RNG.setSeed(seed +
-1)`` before each run, logging off. ``gc.collect()`` runs before each timed call.
+default (sampled) motion validator except in the anchor rows, start/goal threshold 1e-9,
+``ou.RNG.setSeed(seed + 1)`` before each run, logging off. ``gc.collect()`` runs before
+each timed call.
 
 Every returned path, both sides, goes through :mod:`exact_check` (the benchmark's own
 exact checker): vertices in the box, every segment farther than r + r_o from every
 obstacle centre, endpoints equal to qI/qG (exactly for ours, within 1e-9 for OMPL).
+Every "no path exists" certificate (``find_barrier``'s, and ``last_result.certificate``
+of ours) goes through :mod:`certificate_check` (links touch, exactly; the chain's
+polygon winds differently around qI and qG).
 
-Output: a table (stdout; ``--markdown`` for the README) with, per world and planner,
-solved/runs, median seconds (over all runs), median path length (solved runs), that
-length over the straight-line bound |qG - qI|, runs whose path has exact violations,
-and the ratios of medians ours / OMPL; a PNG bar chart of the time ratios (log scale,
-line at 1.0) at ``--plot``; progress on stderr. Worlds marked ``"solvable": false`` are
-run with the ``rrt`` pair only (``--unsolvable-all`` for every pair) and report the time
-to return ``(G, [])`` against the time limit. Without ``ompl`` installed, the package is
-still timed and the script says so.
+Before the planner runs:
+
+- the optimum of every solvable world: ``last_result.optimal_length`` of one untimed
+  ``algorithm="shortest"`` run (seed 0);
+- ``find_barrier(r, X, Y, obstacles, qI, qG)`` timed ``--barrier-repeats`` times
+  (median reported; ``gc.collect()`` before each call, as for the planners; one untimed
+  call on the course's example first) on every world, and on ``--held-out N`` random worlds per size of
+  100, 500 and 1500 obstacles that are unsolvable by construction
+  (:mod:`unsolvable_worlds`: a forest plus a closed ring of disks around qG or a wall
+  of disks across the box).
+
+Output (stdout; ``--markdown`` for the README), the tables:
+
+1. planner pairs: per world and planner, solved/runs, median seconds (over all runs),
+   median path length (solved runs), that length over |qG - qI|, runs whose path has
+   exact violations, the ratios of medians ours / OMPL; on unsolvable worlds the time
+   to return ``(G, [])`` against the time limit and how many runs were certified;
+2. path length / optimum: per solvable world, the optimum and every planner row's
+   median length / optimum;
+3. optimal planning: ours ``shortest`` vs RRT* and BIT* (exact motion validator):
+   lengths / optimum (median and best), exact violations (0 expected), motion checks;
+4. certificates on the worlds marked ``"solvable": false``: find_barrier ms, chain
+   length, check, ``str(cert)``, and what our rrt and OMPL's RRT did there; and the
+   held-out worlds per size (target: < 50 ms each);
+5. cost of deciding on solvable worlds: find_barrier ms / our rrt's median plan ms
+   (plan() runs the decision itself; target <= 5 %).
+
+A table without data (a feature the package lacks, OMPL missing) says why. Also a PNG
+bar chart of the time ratios (log scale, line at 1.0) at ``--plot``; progress on
+stderr. Worlds marked ``"solvable": false`` are run with the ``rrt`` pair only
+(``--unsolvable-all`` for every pair). ``--json FILE`` keeps every run, optimum and
+decision; ``--from-json FILE`` prints all tables and the chart again from it. Without
+``ompl`` installed, the package is still timed and the script says so.
 """
 
 from __future__ import annotations
@@ -45,7 +83,6 @@ import argparse
 import gc
 import glob
 import json
-import math
 import os
 import statistics
 import sys
@@ -61,9 +98,24 @@ for _path in (HERE, ROOT):
 
 import numpy as np  # noqa: E402
 
+import ompl_side  # noqa: E402
+from certificate_check import certificate_problems  # noqa: E402
 from exact_check import path_violations  # noqa: E402
 from midterm import CircularMobileRobotPathPlanning  # noqa: E402
+from tables import (  # noqa: E402
+    anchor_table, certificate_table, decision_cost_table, format_table, held_out_table, length_table, plot_ratios,
+    render, summarize,
+)
+from unsolvable_worlds import held_out_worlds  # noqa: E402
 from world_files import COURSE_EXAMPLE, World, load_world  # noqa: E402
+
+try:  # the complete planner's decision (issue 9); the certificate tables are skipped without it
+    from midterm import find_barrier  # noqa: E402
+except ImportError as _error:
+    find_barrier = None
+    FIND_BARRIER_MISSING = str(_error)
+else:
+    FIND_BARRIER_MISSING = ""
 
 #: pair name -> (keywords for our planner, OMPL planner, our row label, OMPL row label)
 PAIRS: dict[str, tuple[dict[str, Any], str, str, str]] = {
@@ -71,11 +123,16 @@ PAIRS: dict[str, tuple[dict[str, Any], str, str, str]] = {
     "rrt_connect": ({"algorithm": "rrt_connect"}, "RRTConnect", "rrt_connect", "OMPL RRTConnect"),
     "prm": ({"algorithm": "prm"}, "PRM", "prm", "OMPL PRM"),
     "shortcut": ({"shortcut": True}, "RRT", "rrt + shortcut", "OMPL RRT + simplify"),
+    "shortest": ({"algorithm": "shortest"}, "RRT", "shortest", "OMPL RRT, first path"),
+}
+#: OMPL-only rows, solvable worlds only: name -> (OMPL planner, row label); run for
+#: --anchor-time with the exact motion validator and the path-length objective
+ANCHORS: dict[str, tuple[str, str]] = {
+    "rrtstar": ("RRTstar", "OMPL RRT* (exact MV)"),
+    "bitstar": ("BITstar", "OMPL BIT* (exact MV)"),
 }
 #: how far OMPL's path ends may be from qI / qG (it copies states; ours must be exact)
-OMPL_ENDPOINT_TOLERANCE = 1e-9
-#: an unsolvable world must return within the time limit plus this fraction
-LIMIT_SLACK = 0.10
+OMPL_ENDPOINT_TOLERANCE = ompl_side.START_GOAL_THRESHOLD
 
 
 @dataclass
@@ -84,7 +141,7 @@ class Record:
 
     world: str
     solvable: bool
-    row: str  # pair name, or "prm query" for PRM's second query
+    row: str  # pair or anchor name, or "prm query" for PRM's second query
     side: str  # "ours" or "ompl"
     seed: int
     solved: bool
@@ -93,6 +150,26 @@ class Record:
     vertices: int = 0
     violations: list[str] = field(default_factory=list)
     note: str = ""
+    optimal_length: float | None = None  # ours: last_result.optimal_length
+    certificate: str = ""  # ours: str(last_result.certificate) when it proved that no path exists
+    certificate_problems: list[str] = field(default_factory=list)  # from certificate_check
+    motion_checks: int = 0  # OMPL with the exact motion validator: checkMotion calls
+
+
+@dataclass
+class Decision:
+    """``find_barrier`` on one world, timed ``len(seconds)`` times (it is deterministic)."""
+
+    world: str
+    solvable: bool | None  # as the world file says (held-out worlds: False by construction)
+    obstacles: int
+    held_out: bool
+    seconds: list[float]
+    found: bool  # a certificate was returned
+    chain_length: int = 0
+    certificate: str = ""  # str(cert)
+    chain: list[Any] = field(default_factory=list)
+    problems: list[str] = field(default_factory=list)  # from certificate_check; empty: accepted
 
 
 # --------------------------------------------------------------------------- worlds
@@ -137,8 +214,18 @@ def supported_pairs(requested: Sequence[str]) -> tuple[list[str], dict[str, str]
     return ok, missing
 
 
+def certificate_chain(certificate: Any) -> list[Any]:
+    """A certificate's ``.chain`` as plain ints and strings (JSON-ready)."""
+    return [int(e) if isinstance(e, (int, np.integer)) and not isinstance(e, bool) else e
+            for e in getattr(certificate, "chain", [])]
+
+
 def run_ours(world: World, pair: str, seed: int, args: argparse.Namespace) -> list[Record]:
-    """Time this package's ``plan()`` once (twice for PRM: first and second query)."""
+    """Time this package's ``plan()`` once (twice for PRM: first and second query).
+
+    Paths go through :mod:`exact_check`, certificates (``last_result.certificate``)
+    through :mod:`certificate_check`.
+    """
     keywords = dict(PAIRS[pair][0])
     planner = CircularMobileRobotPathPlanning(
         world.robot_radius, world.Xmax, world.Ymax, world.obstacles,
@@ -160,256 +247,133 @@ def run_ours(world: World, pair: str, seed: int, args: argparse.Namespace) -> li
         if solved:
             violations = path_violations(path, world.robot_radius, world.Xmax, world.Ymax, world.obstacles, start, goal)
         result = getattr(planner, "last_result", None)
+        certificate = getattr(result, "certificate", None)
+        problems = []
+        if certificate is not None:
+            problems = certificate_problems(certificate_chain(certificate), world.robot_radius, world.Xmax, world.Ymax,
+                                            world.obstacles, start, goal)
         records.append(Record(
             world.name, world.solvable is not False, row, "ours", seed, solved, seconds,
             polyline_length(path) if solved else 0.0, len(path), violations,
             getattr(result, "reason", "") if result is not None else "",
+            getattr(result, "optimal_length", None), "" if certificate is None else str(certificate), problems,
         ))
     return records
+
+
+def find_optima(worlds: Sequence[World], args: argparse.Namespace) -> dict[str, dict[str, Any]]:
+    """The exact optimum of every solvable world: ``optimal_length`` of one untimed
+    ``algorithm="shortest"`` run (seed 0), with that run's path length, time and violations."""
+    optima = {}
+    for world in worlds:
+        if world.solvable is False:
+            continue
+        run = run_ours(world, "shortest", 0, args)[0]
+        optima[world.name] = {"optimal_length": run.optimal_length, "path_length": run.length,
+                              "seconds": run.seconds, "violations": run.violations, "reason": run.note}
+        print(f"optimum {world.name}: {run.optimal_length} ({run.seconds:.3f} s"
+              + (f", {len(run.violations)} VIOLATION(S)" if run.violations else "") + ")", file=sys.stderr, flush=True)
+    return optima
+
+
+def time_decision(world: World, repeats: int, held_out: bool = False) -> Decision:
+    """Time ``find_barrier`` ``repeats`` times on ``world`` and check its certificate, if any."""
+    seconds, certificate = [], None
+    for _ in range(repeats):
+        gc.collect()
+        began = time.perf_counter()
+        certificate = find_barrier(world.robot_radius, world.Xmax, world.Ymax, world.obstacles, world.qI, world.qG)
+        seconds.append(time.perf_counter() - began)
+    decision = Decision(world.name, world.solvable, len(world.obstacles), held_out, seconds, certificate is not None)
+    if certificate is not None:
+        decision.chain = certificate_chain(certificate)
+        decision.chain_length = len(decision.chain)
+        decision.certificate = str(certificate)
+        decision.problems = certificate_problems(decision.chain, world.robot_radius, world.Xmax, world.Ymax,
+                                                 world.obstacles, world.qI, world.qG)
+    return decision
 
 
 # --------------------------------------------------------------------------- OMPL
-def import_ompl():
-    """(ob, og, ou) with OMPL's logging off, or None when ``ompl`` does not import."""
-    try:
-        from ompl import base as ob, geometric as og, util as ou
-    except ImportError:
-        return None
-    ou.setLogLevel(ou.LogLevel.LOG_NONE)
-    return ob, og, ou
-
-
-def ompl_validity_function(world: World) -> Callable[[Any], bool]:
-    """A numpy state-validity function, as a Python user of OMPL would write it."""
-    obstacles = np.asarray(world.obstacles, dtype=float).reshape(-1, 3)
-    cx, cy = obstacles[:, 0].copy(), obstacles[:, 1].copy()
-    grown_sq = (obstacles[:, 2] + world.robot_radius) ** 2
-
-    def is_valid(state: Any) -> bool:
-        x, y = state[0], state[1]
-        return bool(np.all((cx - x) ** 2 + (cy - y) ** 2 > grown_sq))
-
-    return is_valid
-
-
-def run_ompl(modules, world: World, pair: str, seed: int, is_valid: Callable[[Any], bool], args: argparse.Namespace) -> list[Record]:
-    """Time OMPL's ``ss.solve()`` once (twice for PRM); every OMPL object is freed on return."""
-    ob, og, ou = modules
-    ou.RNG.setSeed(seed + 1)  # OMPL ignores seed 0
-    r = world.robot_radius
-    space = ob.RealVectorStateSpace(2)
-    bounds = ob.RealVectorBounds(2)
-    bounds.setLow(0, r)
-    bounds.setHigh(0, world.Xmax - r)
-    bounds.setLow(1, r)
-    bounds.setHigh(1, world.Ymax - r)
-    space.setBounds(bounds)
-    ss = og.SimpleSetup(space)
-    ss.setStateValidityChecker(is_valid)
-    start = space.allocState()
-    goal = space.allocState()
-    start[0], start[1] = world.qI[0], world.qI[1]
-    goal[0], goal[1] = world.qG[0], world.qG[1]
-    ss.setStartAndGoalStates(start, goal, 1e-9)
-    si = ss.getSpaceInformation()
-    kind = PAIRS[pair][1]
-    planner = getattr(og, kind)(si)
-    if kind == "RRT":
-        planner.setGoalBias(args.pr)
-    ss.setPlanner(planner)
-    ss.setup()
-
-    def read_path() -> list[tuple[float, float]]:
-        solution = ss.getSolutionPath()
-        return [(solution.getState(i)[0], solution.getState(i)[1]) for i in range(solution.getStateCount())]
-
-    queries = [(pair, world.qI, world.qG)]
-    if pair == "prm":
-        queries.append(("prm query", world.qG, world.qI))
+def ompl_records(world: World, row: str, seed: int, queries: Sequence[tuple[str, Any, Any]],
+                 solves: Sequence[ompl_side.OmplSolve]) -> list[Record]:
+    """Records of OMPL's solves, every path through the exact check (endpoints within the goal threshold)."""
     records = []
-    for number, (row, q_start, q_goal) in enumerate(queries):
-        if number:
-            # a second query on the same roadmap, as OMPL's PRM documentation describes
-            planner.clearQuery()
-            ss.getProblemDefinition().clearSolutionPaths()
-            ss.setStartAndGoalStates(goal, start, 1e-9)
-        gc.collect()
-        began = time.perf_counter()
-        ss.solve(args.time_limit)
-        if pair == "shortcut" and ss.haveExactSolutionPath():
-            ss.simplifySolution()
-        seconds = time.perf_counter() - began
-        solved = bool(ss.haveExactSolutionPath())
-        path = read_path() if solved else []
+    for (name, q_start, q_goal), run in zip(queries, solves):
         violations = []
-        if solved:
-            violations = path_violations(path, r, world.Xmax, world.Ymax, world.obstacles, q_start, q_goal,
-                                         endpoint_tolerance=OMPL_ENDPOINT_TOLERANCE)
+        if run.path:
+            violations = path_violations(run.path, world.robot_radius, world.Xmax, world.Ymax, world.obstacles,
+                                         q_start, q_goal, endpoint_tolerance=OMPL_ENDPOINT_TOLERANCE)
         records.append(Record(
-            world.name, world.solvable is not False, row, "ompl", seed, solved, seconds,
-            polyline_length(path) if solved else 0.0, len(path), violations, str(ss.getLastPlannerStatus()),
+            world.name, world.solvable is not False, name, "ompl", seed, bool(run.path), run.seconds,
+            polyline_length(run.path), len(run.path), violations, run.status, motion_checks=run.motion_checks,
         ))
-    del planner, si, ss, start, goal, space, bounds
-    gc.collect()
     return records
 
 
-# -------------------------------------------------------------------------- table
-def _median(values: Sequence[float]) -> float:
-    return statistics.median(values) if values else math.nan
+def run_ompl(modules, world: World, pair: str, seed: int, is_valid: Callable[[Any], bool], args: argparse.Namespace) -> list[Record]:
+    """Time OMPL's ``ss.solve()`` once (twice for PRM) with its default sampled motion validator."""
+    queries = [(pair, world.qI, world.qG)]
+    if pair == "prm":
+        queries.append(("prm query", world.qG, world.qI))
+    solves = ompl_side.solve(
+        modules, PAIRS[pair][1], world.robot_radius, world.Xmax, world.Ymax, world.obstacles,
+        [(start, goal) for _, start, goal in queries], seed, args.time_limit,
+        is_valid=is_valid, goal_bias=args.pr, simplify=pair == "shortcut",
+    )
+    return ompl_records(world, pair, seed, queries, solves)
 
 
-def _fmt(value: float, digits: int = 4) -> str:
-    if value is None or (isinstance(value, float) and math.isnan(value)):
-        return "-"
-    if value == 0:
-        return "0"
-    if abs(value) >= 100:
-        return f"{value:.1f}"
-    return f"{value:.{digits}g}"
+def run_anchor(modules, world: World, anchor: str, seed: int, is_valid: Callable[[Any], bool], args: argparse.Namespace) -> list[Record]:
+    """Run OMPL's optimising planner for --anchor-time with the exact motion validator and the length objective."""
+    queries = [(anchor, world.qI, world.qG)]
+    solves = ompl_side.solve(
+        modules, ANCHORS[anchor][0], world.robot_radius, world.Xmax, world.Ymax, world.obstacles,
+        [(world.qI, world.qG)], seed, args.anchor_time, is_valid=is_valid, exact_motions=True, optimize_length=True,
+    )
+    return ompl_records(world, anchor, seed, queries, solves)
 
 
-def summarize(records: Sequence[Record], worlds: Sequence[World], rows: Sequence[str], time_limit: float) -> list[dict[str, Any]]:
-    """One dict per (world, row, side) with the table's columns; ratios on the 'ours' line."""
-    table = []
-    for world in worlds:
-        lower_bound = math.hypot(world.qG[0] - world.qI[0], world.qG[1] - world.qI[1])
-        for row in rows:
-            stats = {}
-            for side in ("ours", "ompl"):
-                runs = [r for r in records if r.world == world.name and r.row == row and r.side == side]
-                if not runs:
-                    continue
-                solved = [r for r in runs if r.solved]
-                stats[side] = {
-                    "world": world.name,
-                    "solvable": world.solvable is not False,
-                    "row": row,
-                    "side": side,
-                    "planner": (PAIRS[row][2] if side == "ours" else PAIRS[row][3]) if row in PAIRS else
-                               ("prm, 2nd query" if side == "ours" else "OMPL PRM, 2nd query"),
-                    "runs": len(runs),
-                    "solved": len(solved),
-                    "median_seconds": _median([r.seconds for r in runs]),
-                    "median_length": _median([r.length for r in solved]),
-                    "length_over_bound": _median([r.length for r in solved]) / lower_bound if solved and lower_bound > 0 else math.nan,
-                    "violations": sum(1 for r in runs if r.violations),
-                    "time_ratio": math.nan,
-                    "length_ratio": math.nan,
-                    "note": "",
-                }
-            if "ours" in stats and "ompl" in stats and world.solvable is not False:
-                ours, ompl = stats["ours"], stats["ompl"]
-                if ompl["median_seconds"] > 0:
-                    ours["time_ratio"] = ours["median_seconds"] / ompl["median_seconds"]
-                if ompl["solved"] and ours["solved"]:
-                    ours["length_ratio"] = ours["median_length"] / ompl["median_length"]
-            for side, line in stats.items():
-                runs = [r for r in records if r.world == world.name and r.row == row and r.side == side]
-                notes = []
-                if not line["solvable"]:
-                    in_time = sum(1 for r in runs if r.seconds <= time_limit * (1 + LIMIT_SLACK))
-                    notes.append(f"unsolvable: returned within limit+10% in {in_time}/{len(runs)}, "
-                                 f"median {line['median_seconds'] / time_limit:.2f} x limit")
-                    if line["solved"]:
-                        notes.append(f"{line['solved']} 'solutions' (see violations)")
-                else:
-                    late = sum(1 for r in runs if not r.solved and r.seconds > time_limit * (1 + LIMIT_SLACK))
-                    if late:
-                        notes.append(f"{late} unsolved run(s) took more than the time limit + 10%")
-                    if line["solved"] < line["runs"]:
-                        note = f"{line['runs'] - line['solved']} run(s) unsolved"
-                        if side == "ours" and not math.isnan(line["time_ratio"]):
-                            note += " (counted at their time, so the time ratio is a lower bound)"
-                        elif side == "ompl" and "ours" in stats and not math.isnan(stats["ours"]["time_ratio"]):
-                            note += " (counted at their time, so the time ratio is an upper bound)"
-                        notes.append(note)
-                line["note"] = "; ".join(notes)
-                table.append(line)
-    return table
+def row_label(row: str, side: str) -> str:
+    """The planner's name in the tables for a row and side."""
+    if row == "prm query":
+        return "prm, 2nd query" if side == "ours" else "OMPL PRM, 2nd query"
+    if row in ANCHORS:
+        return ANCHORS[row][1]
+    return PAIRS[row][2] if side == "ours" else PAIRS[row][3]
 
 
-COLUMNS = [
-    ("world", "world"), ("planner", "planner"), ("solved", "solved/runs"), ("median_seconds", "median s"),
-    ("median_length", "median length"), ("length_over_bound", "length / straight line"), ("violations", "runs w/ violations"),
-    ("time_ratio", "time ours/OMPL"), ("length_ratio", "length ours/OMPL"), ("note", "note"),
-]
+# ------------------------------------------------------------------------ report
+def report(records: Sequence[Record], worlds: Sequence[World], rows: Sequence[str], optima: dict[str, dict],
+           decisions: Sequence[Decision], time_limit: float, anchor_time: float, notes: dict[str, str],
+           markdown: bool) -> list[dict[str, Any]]:
+    """Print every table (those without data are left out, with a line saying why); return the main table's lines."""
+    table = summarize(records, worlds, rows, time_limit, row_label)
 
-
-def table_cells(line: dict[str, Any]) -> list[str]:
-    cells = []
-    for key, _ in COLUMNS:
-        value = line[key]
-        if key == "solved":
-            cells.append(f"{line['solved']}/{line['runs']}")
-        elif key in ("median_seconds",):
-            cells.append(_fmt(value, 3))
-        elif key in ("median_length", "length_over_bound", "time_ratio", "length_ratio"):
-            cells.append(_fmt(value, 3 if key != "median_length" else 4))
+    def section(title: str, headers_rows: tuple[list[str], list[list[str]]] | None, why_not: str = "") -> None:
+        print(("\n#### " if markdown else "\n== ") + title + ("" if markdown else " ==") + "\n")
+        if headers_rows is not None and headers_rows[1]:
+            print(render(*headers_rows, markdown))
         else:
-            cells.append(str(value))
-    return cells
+            print(f"(none: {why_not})" if why_not else "(none)")
 
-
-def format_table(table: Sequence[dict[str, Any]], markdown: bool) -> str:
-    headers = [title for _, title in COLUMNS]
-    rows = [table_cells(line) for line in table]
-    if markdown:
-        out = ["| " + " | ".join(headers) + " |", "|" + "|".join(" --- " for _ in headers) + "|"]
-        out += ["| " + " | ".join(row) + " |" for row in rows]
-        return "\n".join(out)
-    widths = [max(len(h), *(len(r[i]) for r in rows)) if rows else len(h) for i, h in enumerate(headers)]
-    out = ["  ".join(h.ljust(w) for h, w in zip(headers, widths)).rstrip()]
-    out.append("  ".join("-" * w for w in widths))
-    out += ["  ".join(c.ljust(w) for c, w in zip(row, widths)).rstrip() for row in rows]
-    return "\n".join(out)
-
-
-# --------------------------------------------------------------------------- plot
-def plot_ratios(table: Sequence[dict[str, Any]], target: str, seeds: int) -> bool:
-    """Bar chart of time ratios ours / OMPL per world and row (log scale, line at 1.0)."""
-    lines = [l for l in table if l["side"] == "ours" and l["solvable"] and not math.isnan(l["time_ratio"])]
-    if not lines:
-        return False
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    worlds = list(dict.fromkeys(l["world"] for l in lines))
-    rows = list(dict.fromkeys(l["row"] for l in lines))
-    width = 0.8 / len(rows)
-    fig, ax = plt.subplots(figsize=(max(6.0, 1.3 * len(worlds) * max(1, len(rows)) ** 0.5 + 2), 4.5))
-    for j, row in enumerate(rows):
-        xs, ys, picked = [], [], []
-        for i, world in enumerate(worlds):
-            for l in lines:
-                if l["world"] == world and l["row"] == row:
-                    xs.append(i + (j - (len(rows) - 1) / 2) * width)
-                    ys.append(l["time_ratio"])
-                    picked.append(l)
-        bars = ax.bar(xs, ys, width=width * 0.9, label=PAIRS[row][2] if row in PAIRS else row.replace("prm query", "prm, 2nd query"))
-        for bar, y, l in zip(bars, ys, picked):
-            text = f"{y:.3g}" if y >= 10 else f"{y:.2g}"
-            if l["solved"] < l["runs"]:  # ours timed out in some runs: hatch the bar, say how many solved
-                bar.set_hatch("//")
-                text += f"\n({l['solved']}/{l['runs']} solved)"
-            ax.annotate(text, (bar.get_x() + bar.get_width() / 2, y), ha="center",
-                        va="bottom" if y >= 1 else "top", fontsize=7)
-    ax.set_yscale("log")
-    every = [l["time_ratio"] for l in lines] + [1.0]
-    ax.set_ylim(min(every) / 2.5, max(every) * 3.0)  # room for the labels
-    ax.axhline(1.0, color="k", linewidth=1)
-    ax.set_xticks(range(len(worlds)))
-    ax.set_xticklabels(worlds, rotation=20, ha="right")
-    ax.set_ylabel("median plan time, ours / OMPL (log)")
-    ax.set_title(f"Below 1: this package is faster (median of {seeds} seeds per side)")
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    os.makedirs(os.path.dirname(os.path.abspath(target)), exist_ok=True)
-    fig.savefig(target, dpi=110)
-    plt.close(fig)
-    return True
+    print(("#### " if markdown else "== ") + "planner pairs, ours vs OMPL" + ("" if markdown else " =="), end="\n\n")
+    print(format_table(table, markdown))
+    section("path length / optimum", length_table(records, worlds, optima, rows, row_label) if optima else None,
+            notes.get("optimum", "no optimum: no shortest run"))
+    anchor_rows = [row for row in rows if row in ANCHORS]
+    section(f"optimal planning: ours shortest vs OMPL RRT* / BIT* for {anchor_time:g} s, exact motion validator",
+            anchor_table(records, worlds, optima, anchor_rows, anchor_time, row_label)
+            if anchor_rows or any(r.row == "shortest" for r in records) else None,
+            notes.get("anchors", "neither shortest nor rrtstar / bitstar ran"))
+    why = notes.get("find_barrier", "")
+    section("no path exists: find_barrier certificates on the unsolvable worlds",
+            certificate_table(decisions, records, time_limit) if decisions else None, why or "no world marked unsolvable")
+    section("held-out unsolvable worlds: find_barrier per size (median over repeats per world)",
+            held_out_table(decisions) if decisions else None, why or "--held-out 0")
+    section("cost of deciding on the solvable worlds: find_barrier vs our rrt's plan()",
+            decision_cost_table(decisions, records) if decisions else None, why or "no solvable world")
+    return table
 
 
 # --------------------------------------------------------------------------- main
@@ -421,33 +385,41 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--max-iterations", type=int, default=None,
                         help="our planner's iteration limit (default: the planner's own; 0: none)")
     parser.add_argument("--pr", type=float, default=0.1, help="goal bias, both sides (default 0.1)")
-    parser.add_argument("--planners", nargs="+", choices=list(PAIRS), default=list(PAIRS),
-                        help="planner pairs to run (default: all the package supports)")
+    choices = list(PAIRS) + list(ANCHORS)
+    parser.add_argument("--planners", nargs="+", choices=choices, default=choices,
+                        help="planner pairs and OMPL anchors to run (default: all the package supports)")
+    parser.add_argument("--anchor-time", type=float, default=1.0,
+                        help="seconds of OMPL RRT* / BIT* per run (rows rrtstar, bitstar; default 1)")
+    parser.add_argument("--held-out", type=int, default=3, metavar="N",
+                        help="random unsolvable worlds per size (100, 500, 1500 obstacles) for find_barrier (default 3; 0: none)")
+    parser.add_argument("--barrier-repeats", type=int, default=7,
+                        help="timed find_barrier calls per world (default 7; the median is reported)")
     parser.add_argument("--unsolvable-all", action="store_true",
                         help="run every pair on unsolvable worlds too (default: the rrt pair only)")
     parser.add_argument("--no-ompl", action="store_true", help="time this package only")
     parser.add_argument("--plot", default=os.path.join(ROOT, "docs", "benchmark_ratios.png"),
                         help="PNG bar chart of the time ratios (default docs/benchmark_ratios.png; '' for none)")
-    parser.add_argument("--markdown", action="store_true", help="print the table as Markdown")
+    parser.add_argument("--markdown", action="store_true", help="print the tables as Markdown")
     parser.add_argument("--json", metavar="FILE", help="also write every run as JSON there")
     parser.add_argument("--from-json", metavar="FILE",
-                        help="run nothing: print the table and draw the chart from a file written by --json")
+                        help="run nothing: print the tables and draw the chart from a file written by --json")
     return parser
 
 
 def replay(args: argparse.Namespace) -> int:
-    """The table and chart of an earlier run, from its --json file (its world files must still exist)."""
+    """The tables and chart of an earlier run, from its --json file (its world files must still exist)."""
     with open(args.from_json, encoding="utf-8") as handle:
         saved = json.load(handle)
     old = saved["args"]
     records = [Record(**r) for r in saved["runs"]]
+    decisions = [Decision(**d) for d in saved.get("decisions", [])]
     try:
         worlds = load_worlds(saved.get("world_files", old["worlds"]))
     except ValueError as error:
         raise SystemExit(f"error: {error}")
     rows = list(dict.fromkeys(r.row for r in records))
-    table = summarize(records, worlds, rows, float(old["time_limit"]))
-    print(format_table(table, args.markdown))
+    table = report(records, worlds, rows, saved.get("optima", {}), decisions, float(old["time_limit"]),
+                   float(old.get("anchor_time", 1.0)), saved.get("notes", {}), args.markdown)
     if args.plot and any(r.side == "ompl" for r in records) and plot_ratios(table, args.plot, int(old["seeds"])):
         print(f"ratio chart saved to {args.plot}", file=sys.stderr)
     return 0
@@ -459,50 +431,84 @@ def main(argv: Sequence[str] | None = None) -> int:
         return replay(args)
     if args.seeds < 1:
         raise SystemExit("error: --seeds must be at least 1")
-    if not args.time_limit > 0:
-        raise SystemExit("error: --time-limit must be positive")
+    if not args.time_limit > 0 or not args.anchor_time > 0:
+        raise SystemExit("error: --time-limit and --anchor-time must be positive")
+    if args.held_out < 0 or args.barrier_repeats < 1:
+        raise SystemExit("error: --held-out must be >= 0 and --barrier-repeats >= 1")
     if args.max_iterations is None:
         args.max_iterations = getattr(sys.modules["midterm"], "DEFAULT_MAX_ITERATIONS", 200_000)
     try:
         worlds = load_worlds(args.worlds)
     except ValueError as error:
         raise SystemExit(f"error: {error}")
-    pairs, missing = supported_pairs(args.planners)
+    notes: dict[str, str] = {}
+    pairs, missing = supported_pairs([p for p in args.planners if p in PAIRS])
     for name, why in missing.items():
         print(f"note: skipping pair {name!r}: the package does not support {PAIRS[name][0]} ({why})", file=sys.stderr)
-    if not pairs:
-        raise SystemExit("error: none of the requested planner pairs is supported")
-    modules = None if args.no_ompl else import_ompl()
+    modules = None if args.no_ompl else ompl_side.import_ompl()
     if modules is None:
         print("note: OMPL is not " + ("used (--no-ompl)" if args.no_ompl else
               "installed (pip install -r requirements-bench.txt)") + ": timing this package only", file=sys.stderr)
+    anchors = [a for a in args.planners if a in ANCHORS] if modules else []
+    if modules is None and any(a in ANCHORS for a in args.planners):
+        notes["anchors"] = "OMPL not available: no RRT* / BIT* anchor"
+    if not pairs and not anchors:
+        raise SystemExit("error: none of the requested planner pairs is supported")
+    began = time.perf_counter()
 
-    plan_list = []  # (world, pair) in run order
+    optima: dict[str, dict[str, Any]] = {}
+    shortest_ok, shortest_missing = supported_pairs(["shortest"])
+    if shortest_ok:
+        optima = find_optima(worlds, args)
+    else:
+        notes["optimum"] = f"the package has no algorithm='shortest' ({shortest_missing['shortest']})"
+        print(f"note: no optima: {notes['optimum']}", file=sys.stderr)
+
+    decisions: list[Decision] = []
+    held_out = held_out_worlds(args.held_out) if args.held_out else []
+    if find_barrier is None:
+        notes["find_barrier"] = f"the package has no find_barrier ({FIND_BARRIER_MISSING})"
+        print(f"note: skipping the certificate tables: {notes['find_barrier']}", file=sys.stderr)
+    else:
+        # one untimed call first: the process's first call pays one-off costs (~20 ms measured)
+        find_barrier(COURSE_EXAMPLE.robot_radius, COURSE_EXAMPLE.Xmax, COURSE_EXAMPLE.Ymax, COURSE_EXAMPLE.obstacles,
+                     COURSE_EXAMPLE.qI, COURSE_EXAMPLE.qG)
+        for world, is_held_out in [(w, False) for w in worlds] + [(w, True) for w in held_out]:
+            decision = time_decision(world, args.barrier_repeats, held_out=is_held_out)
+            decisions.append(decision)
+            verdict = (f"certificate, chain of {decision.chain_length}" + (f", CHECK FAILS: {decision.problems[0]}"
+                       if decision.problems else ", checked") if decision.found else "no certificate")
+            print(f"find_barrier {world.name} ({len(world.obstacles)} obstacles): {verdict}, "
+                  f"median {1000 * statistics.median(decision.seconds):.3g} ms", file=sys.stderr, flush=True)
+
+    plan_list = []  # (world, name, kind) in run order; kind "pair" (both sides) or "anchor" (OMPL only)
     for world in worlds:
         for pair in pairs:
             if world.solvable is False and pair != "rrt" and not args.unsolvable_all:
                 continue
-            plan_list.append((world, pair))
+            plan_list.append((world, pair, "pair"))
+        if world.solvable is not False:
+            plan_list += [(world, anchor, "anchor") for anchor in anchors]
     sides = 2 if modules else 1
-    total = len(plan_list) * args.seeds * sides
-    print(f"{len(worlds)} world(s), pairs {', '.join(pairs)}, {args.seeds} seed(s), time limit {args.time_limit:g} s: "
-          f"{total} planning runs", file=sys.stderr)
+    total = args.seeds * sum(sides if kind == "pair" else 1 for _, _, kind in plan_list)
+    print(f"{len(worlds)} world(s), pairs {', '.join(pairs) or '-'}, anchors {', '.join(anchors) or '-'}, "
+          f"{args.seeds} seed(s), time limit {args.time_limit:g} s: {total} planning runs", file=sys.stderr)
     records: list[Record] = []
     done = 0
     validity = {}
-    began = time.perf_counter()
     for seed in range(args.seeds):
-        for world, pair in plan_list:
+        for world, name, kind in plan_list:
             order = ["ours", "ompl"] if seed % 2 == 0 else ["ompl", "ours"]
-            for side in order:
+            for side in order if kind == "pair" else ["ompl"]:
                 if side == "ompl" and modules is None:
                     continue
                 if side == "ours":
-                    new = run_ours(world, pair, seed, args)
+                    new = run_ours(world, name, seed, args)
                 else:
                     if world.name not in validity:
-                        validity[world.name] = ompl_validity_function(world)
-                    new = run_ompl(modules, world, pair, seed, validity[world.name], args)
+                        validity[world.name] = ompl_side.validity_function(world.robot_radius, world.obstacles)
+                    run = run_ompl if kind == "pair" else run_anchor
+                    new = run(modules, world, name, seed, validity[world.name], args)
                 records += new
                 done += 1
                 summary = "; ".join(f"{r.row}: {'solved' if r.solved else 'no path'} {r.seconds:.4f} s"
@@ -515,14 +521,16 @@ def main(argv: Sequence[str] | None = None) -> int:
         rows.append(pair)
         if pair == "prm":
             rows.append("prm query")
-    table = summarize(records, worlds, rows, args.time_limit)
-    print(format_table(table, args.markdown))
+    rows += anchors
+    table = report(records, worlds, rows, optima, decisions, args.time_limit, args.anchor_time, notes, args.markdown)
     if modules is None:
         print("\n(OMPL not installed: no ratios)")
     if args.json:
         with open(args.json, "w", encoding="utf-8") as handle:
             json.dump({"args": vars(args), "world_files": [os.path.abspath(p) for p in (args.worlds or default_world_files())],
-                       "runs": [asdict(r) for r in records], "table": table},
+                       "runs": [asdict(r) for r in records], "optima": optima,
+                       "decisions": [asdict(d) for d in decisions],
+                       "held_out": [w.extra["held_out"] for w in held_out], "notes": notes, "table": table},
                       handle, indent=1, default=str)
         print(f"runs written to {args.json}", file=sys.stderr)
     if args.plot and modules is not None:
@@ -533,6 +541,6 @@ def main(argv: Sequence[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    # Every OMPL object is freed at the end of run_ompl, so nanobind finds no leaked
+    # Every OMPL object is freed at the end of ompl_side.solve, so nanobind finds no leaked
     # instances at interpreter exit and prints no leak report; nothing is suppressed.
     sys.exit(main())
