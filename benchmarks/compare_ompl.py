@@ -154,6 +154,7 @@ class Record:
     certificate: str = ""  # ours: str(last_result.certificate) when it proved that no path exists
     certificate_problems: list[str] = field(default_factory=list)  # from certificate_check
     motion_checks: int = 0  # OMPL with the exact motion validator: checkMotion calls
+    decision_seconds: float | None = None  # ours: the exact "is there a path?" inside plan()
 
 
 @dataclass
@@ -257,6 +258,7 @@ def run_ours(world: World, pair: str, seed: int, args: argparse.Namespace) -> li
             polyline_length(path) if solved else 0.0, len(path), violations,
             getattr(result, "reason", "") if result is not None else "",
             getattr(result, "optimal_length", None), "" if certificate is None else str(certificate), problems,
+            decision_seconds=getattr(result, "details", {}).get("decision_seconds"),
         ))
     return records
 

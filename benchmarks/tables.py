@@ -306,19 +306,25 @@ def held_out_table(decisions: Sequence[Any]) -> tuple[list[str], list[list[str]]
 
 
 def decision_cost_table(decisions: Sequence[Any], records: Sequence[Any]) -> tuple[list[str], list[list[str]]]:
-    """Per solvable world file: find_barrier's time against our rrt's median plan time (which includes it)."""
-    headers = ["world", "obstacles", "find_barrier ms", "answer", "our rrt median plan ms", "decision / plan",
-               f"<= {100 * DECISION_SHARE_TARGET:g} %"]
+    """Per solvable world file: the decision's time against our rrt's median plan time (which
+    includes it). The share is that of the decision as plan() makes it (the contact graph and
+    the barrier test, ``last_result.details["decision_seconds"]``, median over the rrt runs);
+    find_barrier, the one-call form with its own input checks, is shown beside it."""
+    headers = ["world", "obstacles", "find_barrier ms", "answer", "decision in plan() ms", "our rrt median plan ms",
+               "decision / plan", f"<= {100 * DECISION_SHARE_TARGET:g} %"]
     out = []
     for d in decisions:
         if d.held_out or d.solvable is False:
             continue
-        ours = [r.seconds for r in records if r.world == d.world and r.row == "rrt" and r.side == "ours"]
-        decision_ms, plan_ms = _ms(d.seconds), _ms(ours)
+        runs = [r for r in records if r.world == d.world and r.row == "rrt" and r.side == "ours"]
+        ours = [r.seconds for r in runs]
+        inside = [r.decision_seconds for r in runs if getattr(r, "decision_seconds", None) is not None]
+        decision_ms, plan_ms = _ms(inside if inside else d.seconds), _ms(ours)
         share = decision_ms / plan_ms if ours and plan_ms > 0 else math.nan
         out.append([
-            d.world, str(d.obstacles), fmt(decision_ms, 3),
+            d.world, str(d.obstacles), fmt(_ms(d.seconds), 3),
             "WRONG: a certificate on a solvable world" if d.found else "path exists (None)",
+            fmt(decision_ms, 3) if inside else "-",
             fmt(plan_ms, 3) if ours else "-", f"{100 * share:.2g} %" if not math.isnan(share) else "-",
             ("yes" if share <= DECISION_SHARE_TARGET else "NO") if not math.isnan(share) else "",
         ])
