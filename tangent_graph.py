@@ -173,11 +173,15 @@ class _AngleUnion:
     >= it (the families cannot mix: an interval narrower than 2 pi ends below the next one).
     """
 
-    def __init__(self, families: list[tuple[np.ndarray, np.ndarray]]):
-        self.count = len(families)
-        lo = np.concatenate([f[0] for f in families])
-        hi = np.concatenate([f[1] for f in families])
-        fam = np.repeat(np.arange(self.count), [len(f[0]) for f in families])
+    def __init__(self, families: list[tuple[np.ndarray, np.ndarray]] | None = None, flat: tuple[np.ndarray, np.ndarray, np.ndarray, int] | None = None):
+        """``families``: per family (lo, hi) arrays; or ``flat``: (lo, hi, family, count)."""
+        if flat is not None:
+            lo, hi, fam, self.count = flat
+        else:
+            self.count = len(families)
+            lo = np.concatenate([f[0] for f in families])
+            hi = np.concatenate([f[1] for f in families])
+            fam = np.repeat(np.arange(self.count), [len(f[0]) for f in families])
         width = hi - lo
         full_rows = width >= TWO_PI
         self.full = np.zeros(self.count, dtype=bool)
@@ -280,6 +284,8 @@ class TangentGraph:
         self.adjacency: list[list[tuple[int, float, float | None]]] = []
         self._add_nodes([start[0], goal[0]], [start[1], goal[1]], [-1, -1], [0.0, 0.0])
         self.opened = np.zeros(self.n, dtype=bool)
+        self._open_flags = [False] * self.n  # the same, for cheap tests per expansion
+        self._R_list = self.R.tolist()
         self.circle_nodes: dict[int, list[int]] = {}
         self.segments: list[tuple[int, int]] = []
         self.arcs: list[tuple[int, float, float]] = []  # (circle, start angle, sweep)
@@ -360,11 +366,17 @@ class TangentGraph:
         if u == self.START:
             if not self.start_expanded:
                 self.start_expanded = True
-                self._expand_start()
+                if self.n <= SMALL_WORLD:
+                    self._build_small_world()
+                else:
+                    self._expand_start()
             return
         i = self.circle[u]
-        if i >= 0 and not self.opened[i]:
-            self._open_circle(i)
+        if i >= 0 and not self._open_flags[i]:
+            if self.n <= SMALL_WORLD:
+                self._open_small(i)
+            else:
+                self._open_circle(i)
 
     def _hider_order(self, px: float, py: float, exclude: int):
         """Offsets, distances, N = d - R, F = d + R from point p to every disk (inf for
@@ -534,6 +546,7 @@ class TangentGraph:
     def _open_circle(self, i: int) -> None:
         """Tangents of circle i to the unopened circles and the goal, then its arcs."""
         self.opened[i] = True
+        self._open_flags[i] = True
         self.circles_opened += 1
         ci_x, ci_y, Ri = float(self.cx[i]), float(self.cy[i]), float(self.R[i])
         own_lo, own_hi = self.blocked_intervals(i)
@@ -642,6 +655,207 @@ class TangentGraph:
             self.adjacency[u].append((v, Ri * sweep, sweep))
             self.adjacency[v].append((u, Ri * sweep, -sweep))
             self.arcs.append((i, float(start[k]), sweep))
+
+    # ------------------------------------------------------- small worlds
+    def _all_blocked_intervals(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(lo, hi, circle) of every circle's blocked intervals, as :meth:`blocked_intervals`."""
+        starts, items = self.disks["nb_start"], self.disks["nb_item"]
+        owner = np.repeat(np.arange(self.n), np.diff(starts))
+        Ro, Rk = self.R[owner], self.R[items]
+        dx, dy = self.cx[items] - self.cx[owner], self.cy[items] - self.cy[owner]
+        d = np.hypot(dx, dy)
+        cos_h = (Ro * Ro + d * d - Rk * Rk) / (2.0 * Ro * np.maximum(d, 1e-300))
+        centre = [np.arctan2(dy, dx)]
+        half = [np.arccos(np.clip(cos_h, -1.0, 1.0)) + np.where(cos_h <= -1.0, math.pi, 0.0)]
+        fam = [owner]
+        xmin, xmax, ymin, ymax = self.bounds
+        walls = self.disks["walls"]
+        for w, (dist, direction) in enumerate(((self.cx - xmin, math.pi), (xmax - self.cx, 0.0), (self.cy - ymin, -math.pi / 2), (ymax - self.cy, math.pi / 2))):
+            rows = np.flatnonzero(walls[:, w])
+            if rows.size:
+                c = dist[rows] / self.R[rows]
+                centre.append(np.full(rows.size, direction))
+                half.append(np.where(c <= -1.0, 2.0 * math.pi, np.arccos(np.clip(c, -1.0, 1.0))))
+                fam.append(rows)
+        centre_a, half_a = np.concatenate(centre), np.maximum(np.concatenate(half), PINCH_ANGLE)
+        return centre_a - half_a, centre_a + half_a, np.concatenate(fam)
+
+    def _build_small_world(self) -> None:
+        """Worlds of at most SMALL_WORLD disks: every free segment and arc in one vectorised pass.
+
+        Start and goal join the circles as radius-0 circles n and n + 1; each pair i < j has
+        up to 4 candidate tangents (outer +-, inner +- when the disks are apart). A candidate is
+        kept when both ends are in B and on no blocked interval or contact point of their
+        circles, and it is free (exact float test as :meth:`_free_segments`, run only against
+        the disks whose capsule around the centre segment c_i c_j - radius R_k + max(R_i, R_j)
+        - contains c_k: every tangent of the pair lies in the hull of D_i and D_j). Tangent
+        points become nodes 2, 3, ... in order of (circle, angle); opening a circle then only
+        writes its nodes' adjacency lists from the tables made here.
+        """
+        n = self.n
+        (sx, gx), (sy, gy) = self.x[:2], self.y[:2]
+        cx, cy, R = np.append(self.cx, (sx, gx)), np.append(self.cy, (sy, gy)), np.append(self.R, (0.0, 0.0))
+        I, J = np.triu_indices(n + 2, 1)
+        P = len(I)
+        dx, dy = cx[J] - cx[I], cy[J] - cy[I]
+        d = np.hypot(dx, dy)
+        safe = np.maximum(d, 1e-300)
+        beta = np.arctan2(dy, dx)
+        Ri, Rj = R[I], R[J]
+        a_out = np.arccos(np.clip((Ri - Rj) / safe, -1.0, 1.0))
+        a_in = np.arccos(np.clip((Ri + Rj) / safe, -1.0, 1.0))
+        # blocked intervals (and contact points) of every circle, one union with a family each
+        blo, bhi, bfam = self._all_blocked_intervals()
+        full = np.zeros(n, dtype=bool)
+        full[bfam[bhi - blo >= TWO_PI]] = True
+        plo, phi, pfam = [blo], [bhi], [bfam]
+        for c, angles in self._pinch.items():
+            a = np.array(angles)
+            plo.append(a - 2.0 * PINCH_ANGLE)
+            phi.append(a + 2.0 * PINCH_ANGLE)
+            pfam.append(np.full(len(a), c))
+        point_union = _AngleUnion(flat=(np.concatenate(plo), np.concatenate(phi), np.concatenate(pfam).astype(np.int64), max(n, 1)))
+        # valid candidates (flat index 4 p + t)
+        overlap = np.zeros((n + 2, n + 2), dtype=bool)
+        starts = self.disks["nb_start"]
+        overlap[np.repeat(np.arange(n), np.diff(starts)), self.disks["nb_item"]] = True
+        dead = np.append(full, (False, False))
+        pair_ok = ~(dead[I] | dead[J]) & (d > 0.0)
+        valid = np.empty((P, 4), dtype=bool)
+        valid[:, 0] = pair_ok
+        valid[:, 1] = pair_ok & (I < n)  # start-goal: one segment
+        valid[:, 2] = pair_ok & (J < n) & ~overlap[I, J]
+        valid[:, 3] = valid[:, 2]
+        cand = np.flatnonzero(valid.ravel())
+        self.segment_tests += len(cand)
+        p, t = cand >> 2, cand & 3
+        i, j = I[p], J[p]
+        alpha = beta[p] + np.where(t & 1, 1.0, -1.0) * np.where(t < 2, a_out[p], a_in[p])
+        ux, uy = np.cos(alpha), np.sin(alpha)
+        side = np.where(t < 2, 1.0, -1.0)
+        ax, ay = cx[i] + R[i] * ux, cy[i] + R[i] * uy
+        bx, by = cx[j] + side * R[j] * ux, cy[j] + side * R[j] * uy
+        angle_j = np.arctan2(by - cy[j], bx - cx[j])
+        xmin, xmax, ymin, ymax = self.bounds
+        ok = (xmin <= bx) & (bx <= xmax) & (ymin <= by) & (by <= ymax) & (xmin <= ax) & (ax <= xmax) & (ymin <= ay) & (ay <= ymax)
+        circle_i, circle_j = i < n, j < n
+        ok &= ~(circle_i & point_union.contains(alpha, np.where(circle_i, i, 0)))
+        ok &= ~(circle_j & point_union.contains(angle_j, np.where(circle_j, j, 0)))
+        # exact segment test against the disks in each pair's capsule
+        if n:
+            reach_p = np.maximum(Ri, Rj) + 1e-9 * (1.0 + max(self.bounds[1], self.bounds[3], self.Rmax))
+            ex_p, ey_p = dx / safe, dy / safe
+            hit = np.zeros(len(cand), dtype=bool)
+            cand_of_pair = np.searchsorted(p, np.arange(P + 1))
+            rows = max(1, DENSE_LIMIT // n)
+            for s in range(0, P, rows):
+                e = min(P, s + rows)
+                fx = self.cx[None, :] - cx[I[s:e], None]
+                fy = self.cy[None, :] - cy[I[s:e], None]
+                along = fx * ex_p[s:e, None] + fy * ey_p[s:e, None]
+                across = fx * ey_p[s:e, None] - fy * ex_p[s:e, None]
+                reach = self.R[None, :] + reach_p[s:e, None]
+                near = (np.abs(across) <= reach) & (along >= -reach) & (along <= d[s:e, None] + reach)
+                pp, kk = near.nonzero()
+                pp = pp + s
+                keep = (kk != I[pp]) & (kk != J[pp])
+                pp, kk = pp[keep], kk[keep]
+                owner, seg = expand_ranges(cand_of_pair[pp], cand_of_pair[pp + 1] - cand_of_pair[pp])
+                k = kk[owner]
+                live = ok[seg]
+                seg, k = seg[live], k[live]
+                fx, fy = ax[seg] - self.cx[k], ay[seg] - self.cy[k]
+                ddx, ddy = bx[seg] - ax[seg], by[seg] - ay[seg]
+                len_sq = ddx * ddx + ddy * ddy
+                along = -(fx * ddx + fy * ddy) / np.where(len_sq > 0.0, len_sq, 1.0)
+                along = np.minimum(np.maximum(along, 0.0), 1.0)
+                gx_, gy_ = fx + along * ddx, fy + along * ddy
+                hit[seg[gx_ * gx_ + gy_ * gy_ <= self._graze_sq[k]]] = True
+            ok &= ~hit
+        self._small_tables(i[ok], j[ok], alpha[ok], angle_j[ok], ax[ok], ay[ok], bx[ok], by[ok], blo, bhi, bfam)
+
+    def _small_tables(self, i, j, alpha, angle_j, ax, ay, bx, by, blo, bhi, bfam) -> None:
+        """Nodes, per-node segment ends and per-circle arcs of the free segments (i, j)."""
+        n = self.n
+        a_end, b_end = np.flatnonzero(i < n), np.flatnonzero(j < n)
+        na = len(a_end)
+        end_circle = np.concatenate((i[a_end], j[b_end]))
+        end_angle = _mod2pi(np.concatenate((alpha[a_end], angle_j[b_end])))
+        order = np.lexsort((end_angle, end_circle))
+        pos = np.empty(len(order), dtype=np.int64)
+        pos[order] = np.arange(2, len(order) + 2)
+        node_a = np.zeros(len(i), dtype=np.int64)  # the start-goal segment starts at START
+        node_a[a_end] = pos[:na]
+        node_b = np.where(j == n, self.START, self.GOAL)
+        node_b[b_end] = pos[na:]
+        length = np.hypot(bx - ax, by - ay)
+        end_seg = np.concatenate((a_end, b_end))
+        other = np.concatenate((node_b[a_end], node_a[b_end]))
+        other = np.where(other == self.START, -1, other)  # no edges back to the start
+        circle = end_circle[order]
+        ang = end_angle[order]
+        # arcs between angularly consecutive nodes of each circle (those with >= 2 nodes)
+        first = np.searchsorted(circle, np.arange(n + 1))
+        E = len(order)
+        k = np.arange(E)
+        last = first[circle + 1] - 1
+        wrap = k == last
+        nxt = np.where(wrap, first[circle], k + 1)
+        sweep = ang[nxt] - ang + np.where(wrap, TWO_PI, 0.0)
+        arc_free = first[circle + 1] - first[circle] >= 2
+        if len(blo) and E:
+            by_circle = np.argsort(bfam, kind="stable")
+            ilo, iw = _mod2pi(blo[by_circle]), (bhi - blo)[by_circle]
+            istart = np.searchsorted(bfam[by_circle], np.arange(n + 1))
+            owner, q = expand_ranges(istart[circle], istart[circle + 1] - istart[circle])
+            s = ang[owner]
+            meets = (_mod2pi(s - ilo[q]) <= iw[q]) | (_mod2pi(ilo[q] - s) <= sweep[owner])
+            arc_free[owner[meets]] = False
+        (sx, gx), (sy, gy) = self.x[:2], self.y[:2]
+        xs, ys = np.concatenate((ax[a_end], bx[b_end]))[order], np.concatenate((ay[a_end], by[b_end]))[order]
+        # in place: the search holds these lists
+        self.x.extend(xs.tolist())
+        self.y.extend(ys.tolist())
+        self.circle.extend(circle.tolist())
+        self.angle.extend(ang.tolist())
+        self.h.extend(np.hypot(xs - gx, ys - gy).tolist())
+        self.adjacency.extend([None] * E)
+        from_start = np.flatnonzero((j == n) | (i == n))
+        targets = np.where(i[from_start] == n, self.GOAL, node_a[from_start]).tolist()
+        self.adjacency[self.START] = [(v, w, None) for v, w in zip(targets, length[from_start].tolist())]
+        self.segments.extend((self.START, v) for v in targets)
+        self._t_first = first.tolist()
+        self._t_other = other[order].tolist()
+        self._t_length = length[end_seg][order].tolist()
+        self._t_sweep = sweep.tolist()
+        self._t_arc_free = arc_free.tolist()
+        self._t_next = (nxt + 2).tolist()
+
+    def _open_small(self, i: int) -> None:
+        """Circle i of a small world: its nodes' segment edges and its arcs, from the tables."""
+        self._open_flags[i] = True
+        self.opened[i] = True
+        self.circles_opened += 1
+        lo, hi = self._t_first[i], self._t_first[i + 1]
+        adj, other, length, circle, opened = self.adjacency, self._t_other, self._t_length, self.circle, self._open_flags
+        segments = self.segments
+        for k in range(lo, hi):
+            v = other[k]
+            if v < 0:
+                adj[k + 2] = []
+                continue
+            adj[k + 2] = [(v, length[k], None)]
+            if v == self.GOAL or not opened[circle[v]]:
+                segments.append((k + 2, v))
+        Ri = self._R_list[i]
+        free, sweep, nxt, angle = self._t_arc_free, self._t_sweep, self._t_next, self.angle
+        for k in range(lo, hi):
+            if free[k]:
+                sw = sweep[k]
+                u, v = k + 2, nxt[k]
+                adj[u].append((v, Ri * sw, sw))
+                adj[v].append((u, Ri * sw, -sw))
+                self.arcs.append((i, angle[u], sw))
 
     # ---------------------------------------------------------------- drawing
     def draw(self, ax: Any, color: str = "0.6", linewidth: float = 0.5, alpha: float = 1.0, zorder: float = 1.0, **_: Any) -> None:
