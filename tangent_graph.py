@@ -152,6 +152,16 @@ def _overlap_pairs(cx, cy, ro, R, r) -> tuple[np.ndarray, np.ndarray]:
     return a[touching], b[touching]
 
 
+_PAIRS: dict[int, tuple[np.ndarray, np.ndarray]] = {}
+
+
+def _pairs(m: int) -> tuple[np.ndarray, np.ndarray]:
+    """(I, J): all pairs 0 <= I < J < m, row by row (np.triu_indices(m, 1), cached)."""
+    if m not in _PAIRS:
+        _PAIRS[m] = np.triu_indices(m, 1)
+    return _PAIRS[m]
+
+
 def _mod2pi(x):
     return np.mod(x, TWO_PI)
 
@@ -695,7 +705,7 @@ class TangentGraph:
         n = self.n
         (sx, gx), (sy, gy) = self.x[:2], self.y[:2]
         cx, cy, R = np.append(self.cx, (sx, gx)), np.append(self.cy, (sy, gy)), np.append(self.R, (0.0, 0.0))
-        I, J = np.triu_indices(n + 2, 1)
+        I, J = _pairs(n + 2)
         P = len(I)
         dx, dy = cx[J] - cx[I], cy[J] - cy[I]
         d = np.hypot(dx, dy)
@@ -704,17 +714,22 @@ class TangentGraph:
         Ri, Rj = R[I], R[J]
         a_out = np.arccos(np.clip((Ri - Rj) / safe, -1.0, 1.0))
         a_in = np.arccos(np.clip((Ri + Rj) / safe, -1.0, 1.0))
-        # blocked intervals (and contact points) of every circle, one union with a family each
+        # Blocked intervals of every circle (for the arcs, and circles with no free point).
+        # A tangent point on a blocked interval lies in another disk (the segment test refuses
+        # it), outside B (the box test) or at a contact point (tested here). Where many disks
+        # overlap, testing the points against the blocked intervals first is cheaper: it drops
+        # most candidates before the segment test.
         blo, bhi, bfam = self._all_blocked_intervals()
         full = np.zeros(n, dtype=bool)
         full[bfam[bhi - blo >= TWO_PI]] = True
-        plo, phi, pfam = [blo], [bhi], [bfam]
-        for c, angles in self._pinch.items():
-            a = np.array(angles)
-            plo.append(a - 2.0 * PINCH_ANGLE)
-            phi.append(a + 2.0 * PINCH_ANGLE)
-            pfam.append(np.full(len(a), c))
-        point_union = _AngleUnion(flat=(np.concatenate(plo), np.concatenate(phi), np.concatenate(pfam).astype(np.int64), max(n, 1)))
+        point_union = None
+        if n and (self._pinch or len(self.disks["nb_item"]) >= n):
+            pc = [(c, a) for c, angles in self._pinch.items() for a in angles]
+            pa = np.array([a for _, a in pc], dtype=float)
+            plo, phi, pfam = pa - 2.0 * PINCH_ANGLE, pa + 2.0 * PINCH_ANGLE, np.array([c for c, _ in pc], dtype=np.int64)
+            if len(self.disks["nb_item"]) >= n:
+                plo, phi, pfam = np.concatenate((plo, blo)), np.concatenate((phi, bhi)), np.concatenate((pfam, bfam))
+            point_union = _AngleUnion(flat=(plo, phi, pfam, n))
         # valid candidates (flat index 4 p + t)
         overlap = np.zeros((n + 2, n + 2), dtype=bool)
         starts = self.disks["nb_start"]
@@ -739,14 +754,17 @@ class TangentGraph:
         xmin, xmax, ymin, ymax = self.bounds
         ok = (xmin <= bx) & (bx <= xmax) & (ymin <= by) & (by <= ymax) & (xmin <= ax) & (ax <= xmax) & (ymin <= ay) & (ay <= ymax)
         circle_i, circle_j = i < n, j < n
-        ok &= ~(circle_i & point_union.contains(alpha, np.where(circle_i, i, 0)))
-        ok &= ~(circle_j & point_union.contains(angle_j, np.where(circle_j, j, 0)))
+        if point_union is not None:
+            ok &= ~(circle_i & point_union.contains(alpha, np.where(circle_i, i, 0)))
+            ok &= ~(circle_j & point_union.contains(angle_j, np.where(circle_j, j, 0)))
         # exact segment test against the disks in each pair's capsule
         if n:
             reach_p = np.maximum(Ri, Rj) + 1e-9 * (1.0 + max(self.bounds[1], self.bounds[3], self.Rmax))
             ex_p, ey_p = dx / safe, dy / safe
             hit = np.zeros(len(cand), dtype=bool)
-            cand_of_pair = np.searchsorted(p, np.arange(P + 1))
+            live = np.flatnonzero(ok)  # candidates still in, grouped by pair
+            cand_of_pair = np.searchsorted(p[live], np.arange(P + 1))
+            own_i = np.flatnonzero(I < n)
             rows = max(1, DENSE_LIMIT // n)
             for s in range(0, P, rows):
                 e = min(P, s + rows)
@@ -756,14 +774,18 @@ class TangentGraph:
                 across = fx * ey_p[s:e, None] - fy * ex_p[s:e, None]
                 reach = self.R[None, :] + reach_p[s:e, None]
                 near = (np.abs(across) <= reach) & (along >= -reach) & (along <= d[s:e, None] + reach)
-                pp, kk = near.nonzero()
-                pp = pp + s
-                keep = (kk != I[pp]) & (kk != J[pp])
-                pp, kk = pp[keep], kk[keep]
+                # not against the pair's own disks (J >= n for a point, I >= n for start-goal)
+                rows_i = own_i[(own_i >= s) & (own_i < e)]
+                near[rows_i - s, I[rows_i]] = False
+                rows_j = rows_i[J[rows_i] < n]
+                near[rows_j - s, J[rows_j]] = False
+                flat = near.ravel().nonzero()[0]
+                pp = flat // n
+                kk = flat - pp * n
+                pp += s
                 owner, seg = expand_ranges(cand_of_pair[pp], cand_of_pair[pp + 1] - cand_of_pair[pp])
                 k = kk[owner]
-                live = ok[seg]
-                seg, k = seg[live], k[live]
+                seg = live[seg]
                 fx, fy = ax[seg] - self.cx[k], ay[seg] - self.cy[k]
                 ddx, ddy = bx[seg] - ax[seg], by[seg] - ay[seg]
                 len_sq = ddx * ddx + ddy * ddy
@@ -781,7 +803,8 @@ class TangentGraph:
         na = len(a_end)
         end_circle = np.concatenate((i[a_end], j[b_end]))
         end_angle = _mod2pi(np.concatenate((alpha[a_end], angle_j[b_end])))
-        order = np.lexsort((end_angle, end_circle))
+        by_angle = np.argsort(end_angle, kind="stable")
+        order = by_angle[np.argsort(end_circle[by_angle], kind="stable")]
         pos = np.empty(len(order), dtype=np.int64)
         pos[order] = np.arange(2, len(order) + 2)
         node_a = np.zeros(len(i), dtype=np.int64)  # the start-goal segment starts at START
