@@ -211,3 +211,16 @@ def test_graph_is_drawn():
     assert len(ax.collections) >= 2
     plt.close(fig)
     assert result.tree_size == len(G) and result.details["circles_opened"] >= 1
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_small_world_tables_match_the_lazy_search(seed, monkeypatch):
+    """Small worlds build every segment and arc in one pass; the lazy per-circle build
+    (with hiding) must give the same optimum, also where disks overlap."""
+    r, X, Y, obstacles, start, goal = _random_world(200 + seed, 40, size=12.0)
+    tables = _solve(r, X, Y, obstacles, start, goal)[2]
+    monkeypatch.setattr(tangent_graph, "SMALL_WORLD", 0)
+    lazy = _solve(r, X, Y, obstacles, start, goal)[2]
+    assert tables.solved == lazy.solved
+    if lazy.solved:
+        assert tables.optimal_length == pytest.approx(lazy.optimal_length, rel=1e-12)
