@@ -270,6 +270,9 @@ class ContactGraph:
 
     #: at most this many disks: every pair is culled in one vectorised call (else a grid)
     ALL_PAIRS_LIMIT = 64
+    #: at most this many obstacles: the box, pair (if all pairs) and wall tests run on
+    #: plain floats, cheaper than numpy's per-call cost for so few
+    SCALAR_LIMIT = 64
     #: more edges than this: the forest is built and queried with numpy arrays, else with
     #: plain lists and floats (cheaper for small graphs)
     VECTOR_QUERY_LIMIT = 40
@@ -281,33 +284,58 @@ class ContactGraph:
         self.obstacles = obstacles
         margin = max(X, Y)
         self.far_box = (-margin, -margin, X + margin, Y + margin)
-        self.obstacle_index = self._disks_meeting_box(obstacles)
-        kept = obstacles[self.obstacle_index]
-        if not all(math.isfinite(v) and abs(v) <= _LARGEST_COORDINATE for v in self.far_box) or (
-            len(kept) and float(np.abs(kept[:, :2]).max()) > _LARGEST_COORDINATE
-        ):
+        if not all(math.isfinite(v) and abs(v) <= _LARGEST_COORDINATE for v in self.far_box):
+            raise ValueError(f"the barrier constructions need coordinates below {_LARGEST_COORDINATE:g} in magnitude")
+        if len(obstacles) <= self.SCALAR_LIMIT:
+            # Few disks: plain floats (numpy's per-call cost would dominate), exact
+            # predicates only for the near-ties.
+            rows = obstacles.tolist()
+            index, largest = self._disks_meeting_box_scalar(rows)
+            self.obstacle_index = np.array(index, dtype=np.int64)
+            kept_rows = [rows[k] for k in index]
+            kept = obstacles[self.obstacle_index]
+        else:
+            kept_rows = None
+            self.obstacle_index = self._disks_meeting_box(obstacles)
+            kept = obstacles[self.obstacle_index]
+            largest = float(np.abs(kept[:, :2]).max()) if len(kept) else 0.0
+        if largest > _LARGEST_COORDINATE:
             raise ValueError(f"the barrier constructions need coordinates below {_LARGEST_COORDINATE:g} in magnitude")
         m = len(kept)
-        first, second = self._touching_pairs(kept)
-        wall_disk, wall_code = self._wall_contacts(kept)
+        if kept_rows is not None and m <= self.ALL_PAIRS_LIMIT:
+            first, second = self._touching_pairs_scalar(kept_rows)
+        else:
+            first, second = self._touching_pairs(kept)
+        if kept_rows is not None:
+            wall_disk, wall_code = self._wall_contacts_scalar(kept_rows)
+        else:
+            wall_disk, wall_code = self._wall_contacts(kept)
         self._contacts = (first, second, wall_disk, wall_code)  # for the properties below
         # Edges u -> v (the direction of their embedding): the touching pairs, then one
         # edge disk -> OUT (node m) per wall contact; wall code -1 for a pair.
+        edges = len(first) + len(wall_disk)
+        if edges <= self.VECTOR_QUERY_LIMIT:
+            first, second, wall_disk, wall_code = (list(a) if isinstance(a, list) else a.tolist() for a in (first, second, wall_disk, wall_code))
+            self._vectorised = False
+            self._build_lean(kept, first + wall_disk, second + [m] * len(wall_disk), [-1] * len(first) + wall_code)
+            return
+        first, second, wall_disk, wall_code = (np.asarray(a, dtype=np.int64) for a in (first, second, wall_disk, wall_code))
         edge_u = np.concatenate((first, wall_disk))
         edge_v = np.concatenate((second, np.full(len(wall_disk), m, dtype=np.int64)))
         edge_wall = np.concatenate((np.full(len(first), -1, dtype=np.int64), wall_code))
+        self._vectorised = True
         self._build_forest(kept, edge_u, edge_v, edge_wall)
 
     @property
     def touching(self) -> np.ndarray:
         """(k, 2) int array: the pairs (i, j), i < j, of caller's indices that touch."""
-        first, second = self._contacts[:2]
+        first, second = (np.asarray(a, dtype=np.int64) for a in self._contacts[:2])
         return np.stack((self.obstacle_index[first], self.obstacle_index[second]), axis=1).reshape(-1, 2)
 
     @property
     def wall_contacts(self) -> list[tuple[int, str]]:
         """(caller's index, wall name) of every disk-wall contact."""
-        disk, code = self._contacts[2:]
+        disk, code = (np.asarray(a, dtype=np.int64) for a in self._contacts[2:])
         return [(int(self.obstacle_index[i]), WALLS[w]) for i, w in zip(disk.tolist(), code.tolist())]
 
     # ------------------------------------------------------------ construction
@@ -334,10 +362,24 @@ class ContactGraph:
             x, y, radius = kept[:, 0], kept[:, 1], kept[:, 2] + r
             dx, dy, reach = x[:, None] - x, y[:, None] - y, radius[:, None] + radius
             with np.errstate(over="ignore", invalid="ignore"):
-                near = dx * dx + dy * dy <= reach * reach * (1.0 + 1e-9) + 1e-300
+                d2, s2 = dx * dx + dy * dy, reach * reach
+                near = d2 <= s2 * (1.0 + 1e-9) + 1e-300
+                # Far inside the reach (the same margin): touching, whatever the rounding.
+                deep = d2 < np.minimum(s2, 1e300) * (1.0 - 1e-9) - 1e-300
             first, second = near.nonzero()
             upper = first < second  # (np.triu costs more)
             first, second = first[upper], second[upper]
+            unsure = (~deep[first, second]).nonzero()[0]
+            if not len(unsure):
+                return first.astype(np.int64), second.astype(np.int64)
+            touch = np.ones(len(first), dtype=bool)
+            a, b = first[unsure], second[unsure]
+            terms = np.empty((len(unsure), 4))
+            terms[:, 0] = kept[a, 2]
+            terms[:, 1] = kept[b, 2]
+            terms[:, 2:] = r
+            touch[unsure] = within_reach(kept[a, :2], kept[b, :2], terms)
+            return first[touch].astype(np.int64), second[touch].astype(np.int64)
         else:
             first, second = self._grid_candidates(kept)
         terms = np.empty((len(first), 4))
@@ -346,6 +388,93 @@ class ContactGraph:
         terms[:, 2:] = r
         touch = within_reach(kept[first, :2], kept[second, :2], terms).nonzero()[0]
         return first[touch].astype(np.int64), second[touch].astype(np.int64)
+
+    def _disks_meeting_box_scalar(self, rows: list[list[float]]) -> tuple[list[int], float]:
+        """:meth:`_disks_meeting_box` for rows (x, y, r_o) of plain floats; also the largest
+        |coordinate| of a kept centre outside B (those inside are bounded by the box)."""
+        r, X, Y = self.robot_radius, self.Xmax, self.Ymax
+        half_x, half_y, inner_x, inner_y, span = 0.5 * X, 0.5 * Y, 0.5 * X - r, 0.5 * Y - r, X + Y
+        kept, largest = [], 0.0
+        for k, (x, y, radius) in enumerate(rows):
+            beyond_x, beyond_y = abs(x - half_x) - inner_x, abs(y - half_y) - inner_y
+            if beyond_x > 0.0 or beyond_y > 0.0:  # the centre is outside B
+                radius += r
+                gap = math.hypot(max(beyond_x, 0.0), max(beyond_y, 0.0))
+                if gap > radius + 1e-9 * (radius + abs(x) + abs(y) + span):
+                    continue
+                largest = max(largest, abs(x), abs(y))
+            kept.append(k)
+        return kept, largest
+
+    def _touching_pairs_scalar(self, kept_rows: list[list[float]]) -> tuple[list[int], list[int]]:
+        """:meth:`_touching_pairs` for a few disks as plain floats: a sweep in x finds the
+        pairs the all-pairs cull keeps (its own cut has far more room), the pairs far inside
+        the reach (1e-9 relative, far above rounding) touch, and the rest go to the exact
+        :func:`geometry.within_reach` in one call. Pairs (i < j) in increasing order."""
+        r = self.robot_radius
+        disks = [(x, y, radius + r) for x, y, radius in kept_rows]
+        if len(disks) < 2:
+            return [], []
+        widest = max(reach for _, _, reach in disks)
+        order = sorted(range(len(disks)), key=lambda k: disks[k][0])
+        pairs, unsure = [], []
+        for position, i in enumerate(order):
+            xi, yi, ri = disks[i]
+            # Beyond this x, dx alone exceeds the largest reach: no later disk is near.
+            end = xi + (ri + widest) * 1.000001 + 1e-150
+            for j in order[position + 1 :]:
+                xj, yj, rj = disks[j]
+                if xj > end:
+                    break
+                dx, dy, reach = xi - xj, yi - yj, ri + rj
+                d2, s2 = dx * dx + dy * dy, reach * reach
+                if d2 <= s2 * (1.0 + 1e-9) + 1e-300:
+                    pair = (i, j) if i < j else (j, i)
+                    pairs.append(pair)
+                    if not d2 < min(s2, 1e300) * (1.0 - 1e-9) - 1e-300:
+                        unsure.append(pair)
+        if unsure:
+            a, b = [i for i, _ in unsure], [j for _, j in unsure]
+            points = np.array(kept_rows, dtype=float).reshape(-1, 3)
+            terms = np.empty((len(unsure), 4))
+            terms[:, 0] = points[a, 2]
+            terms[:, 1] = points[b, 2]
+            terms[:, 2:] = r
+            misses = {pair for pair, touch in zip(unsure, within_reach(points[a, :2], points[b, :2], terms).tolist()) if not touch}
+            pairs = [pair for pair in pairs if pair not in misses]
+        pairs.sort()
+        return [i for i, _ in pairs], [j for _, j in pairs]
+
+    def _wall_contacts_scalar(self, kept_rows: list[list[float]]) -> tuple[list[int], list[int]]:
+        """:meth:`_wall_contacts` for plain float rows: each sum in floats, decided where it
+        is far (1e-9 of its terms' size, far above rounding) from 0, the rest by
+        :func:`geometry.exact_sum_sign`."""
+        r, X, Y = self.robot_radius, self.Xmax, self.Ymax
+        span = X + Y
+        contacts, unsure = [], []
+
+        def near_or_beyond(k: int, code: int, total: float, scale: float, side: float, row: list[float]) -> None:
+            # side * total >= 0 is "reaches"; called unless it surely does not.
+            if side * total > 1e-9 * scale + 1e-300:
+                contacts.append((k, code))
+            elif side * total >= -1e-9 * scale - 1e-300:
+                unsure.append((k, code, side, row))
+
+        for k, (x, y, radius) in enumerate(kept_rows):
+            reach = radius + 2.0 * r
+            size_x, size_y = abs(x) + reach, abs(y) + reach
+            # Cheap misses first (most disks reach no wall), with one margin for all four.
+            if min(x - reach, X - x - reach, y - reach, Y - y - reach) > 1e-9 * (size_x + size_y + span) + 1e-300:
+                continue
+            near_or_beyond(k, 0, x - reach, size_x, -1.0, [x, -radius, -r, -r, 0.0])
+            near_or_beyond(k, 1, x + reach - X, size_x + X, 1.0, [x, radius, r, r, -X])
+            near_or_beyond(k, 2, y - reach, size_y, -1.0, [y, -radius, -r, -r, 0.0])
+            near_or_beyond(k, 3, y + reach - Y, size_y + Y, 1.0, [y, radius, r, r, -Y])
+        if unsure:
+            signs = exact_sum_sign(np.array([row for *_, row in unsure])).tolist()
+            contacts.extend((k, code) for (k, code, side, _), sign in zip(unsure, signs) if side * sign >= 0)
+            contacts.sort()
+        return [k for k, _ in contacts], [code for _, code in contacts]
 
     def _grid_candidates(self, kept: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Pairs (i < j) whose C-space bounding boxes share a cell of a uniform grid over B:
@@ -404,8 +533,9 @@ class ContactGraph:
 
     def _build_forest(self, kept: np.ndarray, edge_u: np.ndarray, edge_v: np.ndarray, edge_wall: np.ndarray) -> None:
         """The 2-core, a breadth-first spanning forest of it (rooted at OUT first) and the
-        pieces of every core edge's embedding, ready for queries: plain Python lists for a
-        graph of at most VECTOR_QUERY_LIMIT edges, numpy arrays beyond (same forest).
+        pieces of every core edge's embedding, ready for queries, in numpy arrays (for a
+        graph of more than VECTOR_QUERY_LIMIT edges; :meth:`_build_lean` builds the same
+        forest in plain lists).
 
         Sets: ``_core_ids`` (graph node of each forest node: kept disk k, or m for OUT),
         ``_out_local`` (OUT's forest node, -1 if not in the core), ``_edge_u``,
@@ -413,10 +543,6 @@ class ContactGraph:
         ``_parent_edge``, ``_depth`` per forest node, the non-tree edges and their
         depth sums, and the potentials' steps.
         """
-        self._vectorised = len(edge_u) > self.VECTOR_QUERY_LIMIT
-        if not self._vectorised:
-            self._build_lean(kept, edge_u.tolist(), edge_v.tolist(), edge_wall.tolist())
-            return
         m = len(kept)
         removed = _peeled_trees(_adjacency(m + 1, edge_u, edge_v)[0])
         # The core, renumbered: nodes 0..count-1 (OUT, if in it, last), its edges u -> v.
@@ -453,6 +579,9 @@ class ContactGraph:
         graph's nodes (the peeled ones stay unused) and forest edges its edges."""
         m = len(kept)
         count = m + 1
+        if not _has_cycle(count, u, v):
+            self._non_tree = []  # barrier() answers None at once; nothing else is read
+            return
         neighbours: list[list[int]] = [[] for _ in range(count)]
         incident: list[list[int]] = [[] for _ in range(count)]
         for e, a in enumerate(u):  # u-ends first, then v-ends: the order of _adjacency
@@ -678,6 +807,21 @@ def _adjacency(count: int, u: np.ndarray, v: np.ndarray) -> tuple[list[list[int]
     incident = (order % max(len(u), 1)).tolist()
     start = np.searchsorted(ends[order], np.arange(count + 1)).tolist()
     return [neighbour[start[x] : start[x + 1]] for x in range(count)], [incident[start[x] : start[x + 1]] for x in range(count)]
+
+
+def _has_cycle(count: int, u: list[int], v: list[int]) -> bool:
+    """Whether the multigraph on nodes 0..count-1 with edges u[e] - v[e] has a cycle (a
+    parallel edge counts): union-find, stopping at the first edge that closes one."""
+    root = list(range(count))
+    for a, b in zip(u, v):
+        while root[a] != a:
+            root[a] = a = root[root[a]]
+        while root[b] != b:
+            root[b] = b = root[root[b]]
+        if a == b:
+            return True
+        root[a] = b
+    return False
 
 
 def _peeled_trees(neighbours: list[list[int]]) -> list[bool]:
