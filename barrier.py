@@ -290,10 +290,10 @@ class ContactGraph:
             # Few disks: plain floats (numpy's per-call cost would dominate), exact
             # predicates only for the near-ties.
             rows = obstacles.tolist()
-            index, largest = self._disks_meeting_box_scalar(rows)
+            index, largest, wall_disk, wall_code = self._scan_disks_scalar(rows)
             self.obstacle_index = np.array(index, dtype=np.int64)
             kept_rows = [rows[k] for k in index]
-            kept = obstacles[self.obstacle_index]
+            kept = None  # the array only where numpy needs it
         else:
             kept_rows = None
             self.obstacle_index = self._disks_meeting_box(obstacles)
@@ -301,14 +301,13 @@ class ContactGraph:
             largest = float(np.abs(kept[:, :2]).max()) if len(kept) else 0.0
         if largest > _LARGEST_COORDINATE:
             raise ValueError(f"the barrier constructions need coordinates below {_LARGEST_COORDINATE:g} in magnitude")
-        m = len(kept)
+        m = len(self.obstacle_index)
         if kept_rows is not None and m <= self.ALL_PAIRS_LIMIT:
             first, second = self._touching_pairs_scalar(kept_rows)
         else:
+            kept = obstacles[self.obstacle_index]
             first, second = self._touching_pairs(kept)
-        if kept_rows is not None:
-            wall_disk, wall_code = self._wall_contacts_scalar(kept_rows)
-        else:
+        if kept_rows is None:
             wall_disk, wall_code = self._wall_contacts(kept)
         self._contacts = (first, second, wall_disk, wall_code)  # for the properties below
         # Edges u -> v (the direction of their embedding): the touching pairs, then one
@@ -317,14 +316,14 @@ class ContactGraph:
         if edges <= self.VECTOR_QUERY_LIMIT:
             first, second, wall_disk, wall_code = (list(a) if isinstance(a, list) else a.tolist() for a in (first, second, wall_disk, wall_code))
             self._vectorised = False
-            self._build_lean(kept, first + wall_disk, second + [m] * len(wall_disk), [-1] * len(first) + wall_code)
+            self._build_lean(kept_rows if kept_rows is not None else kept.tolist(), first + wall_disk, second + [m] * len(wall_disk), [-1] * len(first) + wall_code)
             return
         first, second, wall_disk, wall_code = (np.asarray(a, dtype=np.int64) for a in (first, second, wall_disk, wall_code))
         edge_u = np.concatenate((first, wall_disk))
         edge_v = np.concatenate((second, np.full(len(wall_disk), m, dtype=np.int64)))
         edge_wall = np.concatenate((np.full(len(first), -1, dtype=np.int64), wall_code))
         self._vectorised = True
-        self._build_forest(kept, edge_u, edge_v, edge_wall)
+        self._build_forest(obstacles[self.obstacle_index], edge_u, edge_v, edge_wall)
 
     @property
     def touching(self) -> np.ndarray:
@@ -389,23 +388,6 @@ class ContactGraph:
         touch = within_reach(kept[first, :2], kept[second, :2], terms).nonzero()[0]
         return first[touch].astype(np.int64), second[touch].astype(np.int64)
 
-    def _disks_meeting_box_scalar(self, rows: list[list[float]]) -> tuple[list[int], float]:
-        """:meth:`_disks_meeting_box` for rows (x, y, r_o) of plain floats; also the largest
-        |coordinate| of a kept centre outside B (those inside are bounded by the box)."""
-        r, X, Y = self.robot_radius, self.Xmax, self.Ymax
-        half_x, half_y, inner_x, inner_y, span = 0.5 * X, 0.5 * Y, 0.5 * X - r, 0.5 * Y - r, X + Y
-        kept, largest = [], 0.0
-        for k, (x, y, radius) in enumerate(rows):
-            beyond_x, beyond_y = abs(x - half_x) - inner_x, abs(y - half_y) - inner_y
-            if beyond_x > 0.0 or beyond_y > 0.0:  # the centre is outside B
-                radius += r
-                gap = math.hypot(max(beyond_x, 0.0), max(beyond_y, 0.0))
-                if gap > radius + 1e-9 * (radius + abs(x) + abs(y) + span):
-                    continue
-                largest = max(largest, abs(x), abs(y))
-            kept.append(k)
-        return kept, largest
-
     def _touching_pairs_scalar(self, kept_rows: list[list[float]]) -> tuple[list[int], list[int]]:
         """:meth:`_touching_pairs` for a few disks as plain floats: a sweep in x finds the
         pairs the all-pairs cull keeps (its own cut has far more room), the pairs far inside
@@ -445,13 +427,16 @@ class ContactGraph:
         pairs.sort()
         return [i for i, _ in pairs], [j for _, j in pairs]
 
-    def _wall_contacts_scalar(self, kept_rows: list[list[float]]) -> tuple[list[int], list[int]]:
-        """:meth:`_wall_contacts` for plain float rows: each sum in floats, decided where it
-        is far (1e-9 of its terms' size, far above rounding) from 0, the rest by
+    def _scan_disks_scalar(self, rows: list[list[float]]) -> tuple[list[int], float, list[int], list[int]]:
+        """:meth:`_disks_meeting_box` and :meth:`_wall_contacts` in one pass over rows
+        (x, y, r_o) of plain floats: (kept indices, the largest |coordinate| of a kept
+        centre outside B (those inside are bounded by the box), local disk index and wall
+        code of each contact). Each wall sum is decided in floats where it is far (1e-9 of
+        its terms' size, far above rounding) from 0, the rest by
         :func:`geometry.exact_sum_sign`."""
         r, X, Y = self.robot_radius, self.Xmax, self.Ymax
-        span = X + Y
-        contacts, unsure = [], []
+        half_x, half_y, inner_x, inner_y, span = 0.5 * X, 0.5 * Y, 0.5 * X - r, 0.5 * Y - r, X + Y
+        kept, largest, contacts, unsure = [], 0.0, [], []
 
         def near_or_beyond(k: int, code: int, total: float, scale: float, side: float, row: list[float]) -> None:
             # side * total >= 0 is "reaches"; called unless it surely does not.
@@ -460,7 +445,15 @@ class ContactGraph:
             elif side * total >= -1e-9 * scale - 1e-300:
                 unsure.append((k, code, side, row))
 
-        for k, (x, y, radius) in enumerate(kept_rows):
+        for index, (x, y, radius) in enumerate(rows):
+            beyond_x, beyond_y = abs(x - half_x) - inner_x, abs(y - half_y) - inner_y
+            if beyond_x > 0.0 or beyond_y > 0.0:  # the centre is outside B: maybe a miss
+                gap = math.hypot(max(beyond_x, 0.0), max(beyond_y, 0.0))
+                if gap > (radius + r) + 1e-9 * ((radius + r) + abs(x) + abs(y) + span):
+                    continue
+                largest = max(largest, abs(x), abs(y))
+            k = len(kept)
+            kept.append(index)
             reach = radius + 2.0 * r
             size_x, size_y = abs(x) + reach, abs(y) + reach
             # Cheap misses first (most disks reach no wall), with one margin for all four.
@@ -474,7 +467,7 @@ class ContactGraph:
             signs = exact_sum_sign(np.array([row for *_, row in unsure])).tolist()
             contacts.extend((k, code) for (k, code, side, _), sign in zip(unsure, signs) if side * sign >= 0)
             contacts.sort()
-        return [k for k, _ in contacts], [code for _, code in contacts]
+        return kept, largest, [k for k, _ in contacts], [code for _, code in contacts]
 
     def _grid_candidates(self, kept: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Pairs (i < j) whose C-space bounding boxes share a cell of a uniform grid over B:
@@ -574,9 +567,10 @@ class ContactGraph:
         self._piece_edge, pieces = self._embedding_pieces(u, v, wall)
         self._piece_ax, self._piece_ay, self._piece_bx, self._piece_by = pieces
 
-    def _build_lean(self, kept: np.ndarray, u: list[int], v: list[int], wall: list[int]) -> None:
-        """:meth:`_build_forest` for a small graph in plain lists; forest nodes are the
-        graph's nodes (the peeled ones stay unused) and forest edges its edges."""
+    def _build_lean(self, kept: list[list[float]], u: list[int], v: list[int], wall: list[int]) -> None:
+        """:meth:`_build_forest` for a small graph in plain lists (``kept``: rows (x, y,
+        r_o) of the kept disks); forest nodes are the graph's nodes (the peeled ones stay
+        unused) and forest edges its edges."""
         m = len(kept)
         count = m + 1
         if not _has_cycle(count, u, v):
@@ -606,7 +600,7 @@ class ContactGraph:
         self._lean_steps = [(x, parent[x], parent_edge[x], 1 if u[parent_edge[x]] == parent[x] else -1) for x in order]
         self._lean_ends = list(zip(u, v))
         hub = (self.far_box[0], self.far_box[1])
-        xy = [(float(x), float(y)) for x, y in kept[:, :2].tolist()] + [hub]
+        xy = [(x, y) for x, y, _ in kept] + [hub]
         self._lean_nodes = [(x,) + xy[x] for x in range(count) if not removed[x]]
         self._lean_edges = [(e, u[e], v[e], self._lean_embedding(xy[u[e]], xy[v[e]], wall[e])) for e in core_edges]
 
@@ -696,6 +690,22 @@ class ContactGraph:
             wraps[e] = round((total - theta[v] + theta[u]) / _TWO_PI)
         return wraps
 
+    def _lean_weights(self, sx: float, sy: float, gx: float, gy: float) -> list[int]:
+        """:meth:`_wraps` at the goal minus at the start, for the plain-list forest, both
+        points in one pass (the same floats, so the same integers)."""
+        theta_s, theta_g = [0.0] * len(self._core_ids), [0.0] * len(self._core_ids)
+        for node, x, y in self._lean_nodes:
+            theta_s[node] = math.atan2(y - sy, x - sx)
+            theta_g[node] = math.atan2(y - gy, x - gx)
+        weights = [0] * len(self._edge_u)  # 0 on the edges outside the core: never read
+        for e, u, v, pieces in self._lean_edges:
+            total_s = total_g = 0.0
+            for ax, ay, bx, by in pieces:
+                total_s += _swept_angle(ax, ay, bx, by, sx, sy)
+                total_g += _swept_angle(ax, ay, bx, by, gx, gy)
+            weights[e] = round((total_g - theta_g[v] + theta_g[u]) / _TWO_PI) - round((total_s - theta_s[v] + theta_s[u]) / _TWO_PI)
+        return weights
+
     def barrier(self, start: Sequence[float], goal: Sequence[float]) -> BarrierCertificate | None:
         """A closed barrier separating two free positions, or None when none exists (they
         are connected in the free space).
@@ -728,7 +738,7 @@ class ContactGraph:
                 return None
             best = int(nt[closing[np.argmin(self._non_tree_length[closing])]])
         else:
-            difference = [g - i for i, g in zip(self._wraps(sx, sy), self._wraps(gx, gy))]
+            difference = self._lean_weights(sx, sy, gx, gy)
             for node, parent, edge, sign in self._lean_steps:
                 potential[node] = potential[parent] + sign * difference[edge]
             best, shortest = -1, -1
