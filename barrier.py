@@ -274,8 +274,9 @@ class ContactGraph:
     #: plain floats, cheaper than numpy's per-call cost for so few
     SCALAR_LIMIT = 64
     #: more edges than this: the forest is built and queried with numpy arrays, else with
-    #: plain lists and floats (cheaper for small graphs)
-    VECTOR_QUERY_LIMIT = 40
+    #: plain lists and floats (cheaper for small graphs: bug_trap's 105 edges build and
+    #: query in 0.34 ms plain, 0.41 ms with numpy)
+    VECTOR_QUERY_LIMIT = 120
 
     def __init__(self, robot_radius: float, Xmax: float, Ymax: float, obstacles: np.ndarray):
         r, X, Y = float(robot_radius), float(Xmax), float(Ymax)
@@ -394,18 +395,18 @@ class ContactGraph:
         the reach (1e-9 relative, far above rounding) touch, and the rest go to the exact
         :func:`geometry.within_reach` in one call. Pairs (i < j) in increasing order."""
         r = self.robot_radius
-        disks = [(x, y, radius + r) for x, y, radius in kept_rows]
-        if len(disks) < 2:
+        count = len(kept_rows)
+        if count < 2:
             return [], []
-        widest = max(reach for _, _, reach in disks)
-        order = sorted(range(len(disks)), key=lambda k: disks[k][0])
+        ordered = sorted((x, y, radius + r, k) for k, (x, y, radius) in enumerate(kept_rows))  # by x
+        widest = max(reach for _, _, reach, _ in ordered)
         pairs, unsure = [], []
-        for position, i in enumerate(order):
-            xi, yi, ri = disks[i]
+        for position in range(count):
+            xi, yi, ri, i = ordered[position]
             # Beyond this x, dx alone exceeds the largest reach: no later disk is near.
             end = xi + (ri + widest) * 1.000001 + 1e-150
-            for j in order[position + 1 :]:
-                xj, yj, rj = disks[j]
+            for later in range(position + 1, count):
+                xj, yj, rj, j = ordered[later]
                 if xj > end:
                     break
                 dx, dy, reach = xi - xj, yi - yj, ri + rj
@@ -598,7 +599,6 @@ class ContactGraph:
         self._non_tree = [e for e in core_edges if not tree[e]]
         self._non_tree_length = [depth[u[e]] + depth[v[e]] for e in self._non_tree]
         self._lean_steps = [(x, parent[x], parent_edge[x], 1 if u[parent_edge[x]] == parent[x] else -1) for x in order]
-        self._lean_ends = list(zip(u, v))
         hub = (self.far_box[0], self.far_box[1])
         xy = [(x, y) for x, y, _ in kept] + [hub]
         self._lean_nodes = [(x,) + xy[x] for x in range(count) if not removed[x]]
@@ -670,29 +670,18 @@ class ContactGraph:
         return edge, (ax, ay, bx, by)
 
     # ------------------------------------------------------------------ queries
-    def _wraps(self, px: float, py: float) -> np.ndarray | list[int]:
-        """Per core edge u -> v: (swept angle of its embedding seen from p - (theta_v -
-        theta_u)) / 2 pi, an integer; theta is each node's direction from p. The sum over a
-        closed walk is its winding number about p (the thetas telescope)."""
-        if self._vectorised:
-            theta = np.arctan2(self._node_y - py, self._node_x - px)
-            swept = _swept_angles(self._piece_ax, self._piece_ay, self._piece_bx, self._piece_by, px, py)
-            total = np.bincount(self._piece_edge, weights=swept, minlength=len(self._edge_u))
-            return np.rint((total - theta[self._edge_v] + theta[self._edge_u]) / _TWO_PI).astype(np.int64)
-        theta = [0.0] * len(self._core_ids)
-        for node, x, y in self._lean_nodes:
-            theta[node] = math.atan2(y - py, x - px)
-        wraps = [0] * len(self._edge_u)  # 0 on the edges outside the core: never read
-        for e, u, v, pieces in self._lean_edges:
-            total = 0.0
-            for ax, ay, bx, by in pieces:
-                total += _swept_angle(ax, ay, bx, by, px, py)
-            wraps[e] = round((total - theta[v] + theta[u]) / _TWO_PI)
-        return wraps
+    def _wraps(self, px: float, py: float) -> np.ndarray:
+        """Per core edge u -> v of the numpy forest: (swept angle of its embedding seen from
+        p - (theta_v - theta_u)) / 2 pi, an integer; theta is each node's direction from p.
+        The sum over a closed walk is its winding number about p (the thetas telescope)."""
+        theta = np.arctan2(self._node_y - py, self._node_x - px)
+        swept = _swept_angles(self._piece_ax, self._piece_ay, self._piece_bx, self._piece_by, px, py)
+        total = np.bincount(self._piece_edge, weights=swept, minlength=len(self._edge_u))
+        return np.rint((total - theta[self._edge_v] + theta[self._edge_u]) / _TWO_PI).astype(np.int64)
 
     def _lean_weights(self, sx: float, sy: float, gx: float, gy: float) -> list[int]:
-        """:meth:`_wraps` at the goal minus at the start, for the plain-list forest, both
-        points in one pass (the same floats, so the same integers)."""
+        """:meth:`_wraps` at the goal minus at the start, for the plain-list forest (one
+        pass for both points)."""
         theta_s, theta_g = [0.0] * len(self._core_ids), [0.0] * len(self._core_ids)
         for node, x, y in self._lean_nodes:
             theta_s[node] = math.atan2(y - sy, x - sx)
@@ -743,8 +732,7 @@ class ContactGraph:
                 potential[node] = potential[parent] + sign * difference[edge]
             best, shortest = -1, -1
             for k, length in zip(self._non_tree, self._non_tree_length):
-                u, v = self._lean_ends[k]
-                if potential[u] + difference[k] != potential[v] and (best < 0 or length < shortest):
+                if potential[self._edge_u[k]] + difference[k] != potential[self._edge_v[k]] and (best < 0 or length < shortest):
                     best, shortest = k, length
             if best < 0:
                 return None

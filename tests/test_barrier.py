@@ -127,6 +127,73 @@ def test_touching_pairs_and_wall_contacts_are_exact(seed, n, r):
         assert math.hypot(gx, gy) > ro + r
 
 
+@settings(deadline=None, max_examples=40)
+@given(st.integers(0, 10**6), st.integers(2, 64), st.sampled_from([0.0, 0.01, 0.05]), st.booleans())
+def test_few_disks_touch_and_reach_walls_exactly(seed, n, r, scalar):
+    # The plain-float path (at most SCALAR_LIMIT obstacles) against brute-force Fractions,
+    # with planted ties: tangent pairs and disks exactly touching a wall in C-space, and
+    # ones a float step short of it.
+    rng = np.random.default_rng(seed)
+    X, Y = 10.0, 8.0
+    obstacles = []
+    for k in range(n):
+        radius = float(rng.choice([0.25, 0.5, 0.125]))
+        roll = rng.random()
+        if k and roll < 0.3:
+            x, y, ro = obstacles[int(rng.integers(len(obstacles)))]
+            step = ro + radius + 2 * r  # along an axis: the sum is exact for these radii
+            away = rng.random() < 0.5  # one float step too far: just not touching
+            if rng.random() < 0.5:
+                obstacles.append((nextafter(x + step, math.inf) if away else x + step, y, radius))
+            else:
+                obstacles.append((x, nextafter(y - step, -math.inf) if away else y - step, radius))
+        elif roll < 0.5:
+            wall = int(rng.integers(4))
+            along = float(rng.uniform(0, Y if wall < 2 else X))
+            gap = radius + 2 * r
+            position = (gap, X - gap, gap, Y - gap)[wall]
+            if rng.random() < 0.5:  # one float step inside: just not reaching
+                position = nextafter(position, X / 2 if wall < 2 else Y / 2)
+            obstacles.append((position, along, radius) if wall < 2 else (along, position, radius))
+        else:
+            obstacles.append((float(rng.uniform(-1, X + 1)), float(rng.uniform(-1, Y + 1)), float(rng.uniform(0.05, 0.6))))
+    graph = ContactGraph.__new__(ContactGraph)
+    if not scalar:
+        graph.SCALAR_LIMIT = -1  # the numpy path, for comparison
+    graph.__init__(r, X, Y, parse_circular_obstacles(obstacles))
+    kept = set(graph.obstacle_index.tolist())
+    expected = {(i, j) for i in kept for j in kept if i < j and touch(obstacles[i], obstacles[j], r)}
+    assert set(map(tuple, graph.touching.tolist())) == expected
+    assert graph.touching.tolist() == sorted(graph.touching.tolist())
+    from barrier_checker import reaches
+
+    walls = {(i, w) for i in kept for w in ("left", "right", "bottom", "top") if reaches(obstacles[i], w, r, X, Y)}
+    assert set(graph.wall_contacts) == walls
+    for i in set(range(n)) - kept:
+        x, y, ro = obstacles[i]
+        assert math.hypot(max(r - x, x - (X - r), 0.0), max(r - y, y - (Y - r), 0.0)) > ro + r
+
+
+@settings(deadline=None, max_examples=30)
+@given(st.integers(0, 10**6), st.sampled_from(RADIUS_KINDS), st.integers(0, 60), st.sampled_from(["ring around goal", "ring around start", "wall", "straight line"]))
+def test_the_plain_float_and_numpy_constructions_agree(seed, radius_kind, n_clutter, kind):
+    if kind == "wall":
+        world = wall_world(seed, radius_kind, 8 + seed % 30, None, n_clutter)
+    elif kind == "straight line":
+        world = straight_line_world(seed, radius_kind, n_clutter)
+    else:
+        world = ring_world(seed, radius_kind, n_clutter, kind.split()[-1])
+    obstacles = parse_circular_obstacles(world.obstacles)
+    answers = []
+    for scalar_limit in (10**9, -1):
+        graph = ContactGraph.__new__(ContactGraph)
+        graph.SCALAR_LIMIT = scalar_limit
+        graph.__init__(world.robot_radius, world.xmax, world.ymax, obstacles)
+        certificate = graph.barrier(world.qI, world.qG)
+        answers.append((graph.obstacle_index.tolist(), graph.touching.tolist(), graph.wall_contacts, certificate))
+    assert answers[0] == answers[1]
+
+
 def test_one_graph_answers_many_queries():
     world = ring_world(3, "normal", 20, "goal")
     graph = ContactGraph(world.robot_radius, world.xmax, world.ymax, parse_circular_obstacles(world.obstacles))
