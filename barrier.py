@@ -270,9 +270,13 @@ class ContactGraph:
 
     #: at most this many disks: every pair is culled in one vectorised call (else a grid)
     ALL_PAIRS_LIMIT = 64
+    #: at most this many obstacles: the box, pair (if all pairs) and wall tests run on
+    #: plain floats, cheaper than numpy's per-call cost for so few
+    SCALAR_LIMIT = 64
     #: more edges than this: the forest is built and queried with numpy arrays, else with
-    #: plain lists and floats (cheaper for small graphs)
-    VECTOR_QUERY_LIMIT = 40
+    #: plain lists and floats (cheaper for small graphs: bug_trap's 105 edges build and
+    #: query in 0.34 ms plain, 0.41 ms with numpy)
+    VECTOR_QUERY_LIMIT = 120
 
     def __init__(self, robot_radius: float, Xmax: float, Ymax: float, obstacles: np.ndarray):
         r, X, Y = float(robot_radius), float(Xmax), float(Ymax)
@@ -281,33 +285,57 @@ class ContactGraph:
         self.obstacles = obstacles
         margin = max(X, Y)
         self.far_box = (-margin, -margin, X + margin, Y + margin)
-        self.obstacle_index = self._disks_meeting_box(obstacles)
-        kept = obstacles[self.obstacle_index]
-        if not all(math.isfinite(v) and abs(v) <= _LARGEST_COORDINATE for v in self.far_box) or (
-            len(kept) and float(np.abs(kept[:, :2]).max()) > _LARGEST_COORDINATE
-        ):
+        if not all(math.isfinite(v) and abs(v) <= _LARGEST_COORDINATE for v in self.far_box):
             raise ValueError(f"the barrier constructions need coordinates below {_LARGEST_COORDINATE:g} in magnitude")
-        m = len(kept)
-        first, second = self._touching_pairs(kept)
-        wall_disk, wall_code = self._wall_contacts(kept)
+        if len(obstacles) <= self.SCALAR_LIMIT:
+            # Few disks: plain floats (numpy's per-call cost would dominate), exact
+            # predicates only for the near-ties.
+            rows = obstacles.tolist()
+            index, largest, wall_disk, wall_code = self._scan_disks_scalar(rows)
+            self.obstacle_index = np.array(index, dtype=np.int64)
+            kept_rows = [rows[k] for k in index]
+            kept = None  # the array only where numpy needs it
+        else:
+            kept_rows = None
+            self.obstacle_index = self._disks_meeting_box(obstacles)
+            kept = obstacles[self.obstacle_index]
+            largest = float(np.abs(kept[:, :2]).max()) if len(kept) else 0.0
+        if largest > _LARGEST_COORDINATE:
+            raise ValueError(f"the barrier constructions need coordinates below {_LARGEST_COORDINATE:g} in magnitude")
+        m = len(self.obstacle_index)
+        if kept_rows is not None and m <= self.ALL_PAIRS_LIMIT:
+            first, second = self._touching_pairs_scalar(kept_rows)
+        else:
+            kept = obstacles[self.obstacle_index]
+            first, second = self._touching_pairs(kept)
+        if kept_rows is None:
+            wall_disk, wall_code = self._wall_contacts(kept)
         self._contacts = (first, second, wall_disk, wall_code)  # for the properties below
         # Edges u -> v (the direction of their embedding): the touching pairs, then one
         # edge disk -> OUT (node m) per wall contact; wall code -1 for a pair.
+        edges = len(first) + len(wall_disk)
+        if edges <= self.VECTOR_QUERY_LIMIT:
+            first, second, wall_disk, wall_code = (list(a) if isinstance(a, list) else a.tolist() for a in (first, second, wall_disk, wall_code))
+            self._vectorised = False
+            self._build_lean(kept_rows if kept_rows is not None else kept.tolist(), first + wall_disk, second + [m] * len(wall_disk), [-1] * len(first) + wall_code)
+            return
+        first, second, wall_disk, wall_code = (np.asarray(a, dtype=np.int64) for a in (first, second, wall_disk, wall_code))
         edge_u = np.concatenate((first, wall_disk))
         edge_v = np.concatenate((second, np.full(len(wall_disk), m, dtype=np.int64)))
         edge_wall = np.concatenate((np.full(len(first), -1, dtype=np.int64), wall_code))
-        self._build_forest(kept, edge_u, edge_v, edge_wall)
+        self._vectorised = True
+        self._build_forest(obstacles[self.obstacle_index], edge_u, edge_v, edge_wall)
 
     @property
     def touching(self) -> np.ndarray:
         """(k, 2) int array: the pairs (i, j), i < j, of caller's indices that touch."""
-        first, second = self._contacts[:2]
+        first, second = (np.asarray(a, dtype=np.int64) for a in self._contacts[:2])
         return np.stack((self.obstacle_index[first], self.obstacle_index[second]), axis=1).reshape(-1, 2)
 
     @property
     def wall_contacts(self) -> list[tuple[int, str]]:
         """(caller's index, wall name) of every disk-wall contact."""
-        disk, code = self._contacts[2:]
+        disk, code = (np.asarray(a, dtype=np.int64) for a in self._contacts[2:])
         return [(int(self.obstacle_index[i]), WALLS[w]) for i, w in zip(disk.tolist(), code.tolist())]
 
     # ------------------------------------------------------------ construction
@@ -334,10 +362,24 @@ class ContactGraph:
             x, y, radius = kept[:, 0], kept[:, 1], kept[:, 2] + r
             dx, dy, reach = x[:, None] - x, y[:, None] - y, radius[:, None] + radius
             with np.errstate(over="ignore", invalid="ignore"):
-                near = dx * dx + dy * dy <= reach * reach * (1.0 + 1e-9) + 1e-300
+                d2, s2 = dx * dx + dy * dy, reach * reach
+                near = d2 <= s2 * (1.0 + 1e-9) + 1e-300
+                # Far inside the reach (the same margin): touching, whatever the rounding.
+                deep = d2 < np.minimum(s2, 1e300) * (1.0 - 1e-9) - 1e-300
             first, second = near.nonzero()
             upper = first < second  # (np.triu costs more)
             first, second = first[upper], second[upper]
+            unsure = (~deep[first, second]).nonzero()[0]
+            if not len(unsure):
+                return first.astype(np.int64), second.astype(np.int64)
+            touch = np.ones(len(first), dtype=bool)
+            a, b = first[unsure], second[unsure]
+            terms = np.empty((len(unsure), 4))
+            terms[:, 0] = kept[a, 2]
+            terms[:, 1] = kept[b, 2]
+            terms[:, 2:] = r
+            touch[unsure] = within_reach(kept[a, :2], kept[b, :2], terms)
+            return first[touch].astype(np.int64), second[touch].astype(np.int64)
         else:
             first, second = self._grid_candidates(kept)
         terms = np.empty((len(first), 4))
@@ -346,6 +388,87 @@ class ContactGraph:
         terms[:, 2:] = r
         touch = within_reach(kept[first, :2], kept[second, :2], terms).nonzero()[0]
         return first[touch].astype(np.int64), second[touch].astype(np.int64)
+
+    def _touching_pairs_scalar(self, kept_rows: list[list[float]]) -> tuple[list[int], list[int]]:
+        """:meth:`_touching_pairs` for a few disks as plain floats: a sweep in x finds the
+        pairs the all-pairs cull keeps (its own cut has far more room), the pairs far inside
+        the reach (1e-9 relative, far above rounding) touch, and the rest go to the exact
+        :func:`geometry.within_reach` in one call. Pairs (i < j) in increasing order."""
+        r = self.robot_radius
+        count = len(kept_rows)
+        if count < 2:
+            return [], []
+        ordered = sorted((x, y, radius + r, k) for k, (x, y, radius) in enumerate(kept_rows))  # by x
+        widest = max(reach for _, _, reach, _ in ordered)
+        pairs, unsure = [], []
+        for position in range(count):
+            xi, yi, ri, i = ordered[position]
+            # Beyond this x, dx alone exceeds the largest reach: no later disk is near.
+            end = xi + (ri + widest) * 1.000001 + 1e-150
+            for later in range(position + 1, count):
+                xj, yj, rj, j = ordered[later]
+                if xj > end:
+                    break
+                dx, dy, reach = xi - xj, yi - yj, ri + rj
+                d2, s2 = dx * dx + dy * dy, reach * reach
+                if d2 <= s2 * (1.0 + 1e-9) + 1e-300:
+                    pair = (i, j) if i < j else (j, i)
+                    pairs.append(pair)
+                    if not d2 < min(s2, 1e300) * (1.0 - 1e-9) - 1e-300:
+                        unsure.append(pair)
+        if unsure:
+            a, b = [i for i, _ in unsure], [j for _, j in unsure]
+            points = np.array(kept_rows, dtype=float).reshape(-1, 3)
+            terms = np.empty((len(unsure), 4))
+            terms[:, 0] = points[a, 2]
+            terms[:, 1] = points[b, 2]
+            terms[:, 2:] = r
+            misses = {pair for pair, touch in zip(unsure, within_reach(points[a, :2], points[b, :2], terms).tolist()) if not touch}
+            pairs = [pair for pair in pairs if pair not in misses]
+        pairs.sort()
+        return [i for i, _ in pairs], [j for _, j in pairs]
+
+    def _scan_disks_scalar(self, rows: list[list[float]]) -> tuple[list[int], float, list[int], list[int]]:
+        """:meth:`_disks_meeting_box` and :meth:`_wall_contacts` in one pass over rows
+        (x, y, r_o) of plain floats: (kept indices, the largest |coordinate| of a kept
+        centre outside B (those inside are bounded by the box), local disk index and wall
+        code of each contact). Each wall sum is decided in floats where it is far (1e-9 of
+        its terms' size, far above rounding) from 0, the rest by
+        :func:`geometry.exact_sum_sign`."""
+        r, X, Y = self.robot_radius, self.Xmax, self.Ymax
+        half_x, half_y, inner_x, inner_y, span = 0.5 * X, 0.5 * Y, 0.5 * X - r, 0.5 * Y - r, X + Y
+        kept, largest, contacts, unsure = [], 0.0, [], []
+
+        def near_or_beyond(k: int, code: int, total: float, scale: float, side: float, row: list[float]) -> None:
+            # side * total >= 0 is "reaches"; called unless it surely does not.
+            if side * total > 1e-9 * scale + 1e-300:
+                contacts.append((k, code))
+            elif side * total >= -1e-9 * scale - 1e-300:
+                unsure.append((k, code, side, row))
+
+        for index, (x, y, radius) in enumerate(rows):
+            beyond_x, beyond_y = abs(x - half_x) - inner_x, abs(y - half_y) - inner_y
+            if beyond_x > 0.0 or beyond_y > 0.0:  # the centre is outside B: maybe a miss
+                gap = math.hypot(max(beyond_x, 0.0), max(beyond_y, 0.0))
+                if gap > (radius + r) + 1e-9 * ((radius + r) + abs(x) + abs(y) + span):
+                    continue
+                largest = max(largest, abs(x), abs(y))
+            k = len(kept)
+            kept.append(index)
+            reach = radius + 2.0 * r
+            size_x, size_y = abs(x) + reach, abs(y) + reach
+            # Cheap misses first (most disks reach no wall), with one margin for all four.
+            if min(x - reach, X - x - reach, y - reach, Y - y - reach) > 1e-9 * (size_x + size_y + span) + 1e-300:
+                continue
+            near_or_beyond(k, 0, x - reach, size_x, -1.0, [x, -radius, -r, -r, 0.0])
+            near_or_beyond(k, 1, x + reach - X, size_x + X, 1.0, [x, radius, r, r, -X])
+            near_or_beyond(k, 2, y - reach, size_y, -1.0, [y, -radius, -r, -r, 0.0])
+            near_or_beyond(k, 3, y + reach - Y, size_y + Y, 1.0, [y, radius, r, r, -Y])
+        if unsure:
+            signs = exact_sum_sign(np.array([row for *_, row in unsure])).tolist()
+            contacts.extend((k, code) for (k, code, side, _), sign in zip(unsure, signs) if side * sign >= 0)
+            contacts.sort()
+        return kept, largest, [k for k, _ in contacts], [code for _, code in contacts]
 
     def _grid_candidates(self, kept: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Pairs (i < j) whose C-space bounding boxes share a cell of a uniform grid over B:
@@ -404,8 +527,9 @@ class ContactGraph:
 
     def _build_forest(self, kept: np.ndarray, edge_u: np.ndarray, edge_v: np.ndarray, edge_wall: np.ndarray) -> None:
         """The 2-core, a breadth-first spanning forest of it (rooted at OUT first) and the
-        pieces of every core edge's embedding, ready for queries: plain Python lists for a
-        graph of at most VECTOR_QUERY_LIMIT edges, numpy arrays beyond (same forest).
+        pieces of every core edge's embedding, ready for queries, in numpy arrays (for a
+        graph of more than VECTOR_QUERY_LIMIT edges; :meth:`_build_lean` builds the same
+        forest in plain lists).
 
         Sets: ``_core_ids`` (graph node of each forest node: kept disk k, or m for OUT),
         ``_out_local`` (OUT's forest node, -1 if not in the core), ``_edge_u``,
@@ -413,10 +537,6 @@ class ContactGraph:
         ``_parent_edge``, ``_depth`` per forest node, the non-tree edges and their
         depth sums, and the potentials' steps.
         """
-        self._vectorised = len(edge_u) > self.VECTOR_QUERY_LIMIT
-        if not self._vectorised:
-            self._build_lean(kept, edge_u.tolist(), edge_v.tolist(), edge_wall.tolist())
-            return
         m = len(kept)
         removed = _peeled_trees(_adjacency(m + 1, edge_u, edge_v)[0])
         # The core, renumbered: nodes 0..count-1 (OUT, if in it, last), its edges u -> v.
@@ -448,11 +568,15 @@ class ContactGraph:
         self._piece_edge, pieces = self._embedding_pieces(u, v, wall)
         self._piece_ax, self._piece_ay, self._piece_bx, self._piece_by = pieces
 
-    def _build_lean(self, kept: np.ndarray, u: list[int], v: list[int], wall: list[int]) -> None:
-        """:meth:`_build_forest` for a small graph in plain lists; forest nodes are the
-        graph's nodes (the peeled ones stay unused) and forest edges its edges."""
+    def _build_lean(self, kept: list[list[float]], u: list[int], v: list[int], wall: list[int]) -> None:
+        """:meth:`_build_forest` for a small graph in plain lists (``kept``: rows (x, y,
+        r_o) of the kept disks); forest nodes are the graph's nodes (the peeled ones stay
+        unused) and forest edges its edges."""
         m = len(kept)
         count = m + 1
+        if not _has_cycle(count, u, v):
+            self._non_tree = []  # barrier() answers None at once; nothing else is read
+            return
         neighbours: list[list[int]] = [[] for _ in range(count)]
         incident: list[list[int]] = [[] for _ in range(count)]
         for e, a in enumerate(u):  # u-ends first, then v-ends: the order of _adjacency
@@ -475,9 +599,8 @@ class ContactGraph:
         self._non_tree = [e for e in core_edges if not tree[e]]
         self._non_tree_length = [depth[u[e]] + depth[v[e]] for e in self._non_tree]
         self._lean_steps = [(x, parent[x], parent_edge[x], 1 if u[parent_edge[x]] == parent[x] else -1) for x in order]
-        self._lean_ends = list(zip(u, v))
         hub = (self.far_box[0], self.far_box[1])
-        xy = [(float(x), float(y)) for x, y in kept[:, :2].tolist()] + [hub]
+        xy = [(x, y) for x, y, _ in kept] + [hub]
         self._lean_nodes = [(x,) + xy[x] for x in range(count) if not removed[x]]
         self._lean_edges = [(e, u[e], v[e], self._lean_embedding(xy[u[e]], xy[v[e]], wall[e])) for e in core_edges]
 
@@ -547,25 +670,30 @@ class ContactGraph:
         return edge, (ax, ay, bx, by)
 
     # ------------------------------------------------------------------ queries
-    def _wraps(self, px: float, py: float) -> np.ndarray | list[int]:
-        """Per core edge u -> v: (swept angle of its embedding seen from p - (theta_v -
-        theta_u)) / 2 pi, an integer; theta is each node's direction from p. The sum over a
-        closed walk is its winding number about p (the thetas telescope)."""
-        if self._vectorised:
-            theta = np.arctan2(self._node_y - py, self._node_x - px)
-            swept = _swept_angles(self._piece_ax, self._piece_ay, self._piece_bx, self._piece_by, px, py)
-            total = np.bincount(self._piece_edge, weights=swept, minlength=len(self._edge_u))
-            return np.rint((total - theta[self._edge_v] + theta[self._edge_u]) / _TWO_PI).astype(np.int64)
-        theta = [0.0] * len(self._core_ids)
+    def _wraps(self, px: float, py: float) -> np.ndarray:
+        """Per core edge u -> v of the numpy forest: (swept angle of its embedding seen from
+        p - (theta_v - theta_u)) / 2 pi, an integer; theta is each node's direction from p.
+        The sum over a closed walk is its winding number about p (the thetas telescope)."""
+        theta = np.arctan2(self._node_y - py, self._node_x - px)
+        swept = _swept_angles(self._piece_ax, self._piece_ay, self._piece_bx, self._piece_by, px, py)
+        total = np.bincount(self._piece_edge, weights=swept, minlength=len(self._edge_u))
+        return np.rint((total - theta[self._edge_v] + theta[self._edge_u]) / _TWO_PI).astype(np.int64)
+
+    def _lean_weights(self, sx: float, sy: float, gx: float, gy: float) -> list[int]:
+        """:meth:`_wraps` at the goal minus at the start, for the plain-list forest (one
+        pass for both points)."""
+        theta_s, theta_g = [0.0] * len(self._core_ids), [0.0] * len(self._core_ids)
         for node, x, y in self._lean_nodes:
-            theta[node] = math.atan2(y - py, x - px)
-        wraps = [0] * len(self._edge_u)  # 0 on the edges outside the core: never read
+            theta_s[node] = math.atan2(y - sy, x - sx)
+            theta_g[node] = math.atan2(y - gy, x - gx)
+        weights = [0] * len(self._edge_u)  # 0 on the edges outside the core: never read
         for e, u, v, pieces in self._lean_edges:
-            total = 0.0
+            total_s = total_g = 0.0
             for ax, ay, bx, by in pieces:
-                total += _swept_angle(ax, ay, bx, by, px, py)
-            wraps[e] = round((total - theta[v] + theta[u]) / _TWO_PI)
-        return wraps
+                total_s += _swept_angle(ax, ay, bx, by, sx, sy)
+                total_g += _swept_angle(ax, ay, bx, by, gx, gy)
+            weights[e] = round((total_g - theta_g[v] + theta_g[u]) / _TWO_PI) - round((total_s - theta_s[v] + theta_s[u]) / _TWO_PI)
+        return weights
 
     def barrier(self, start: Sequence[float], goal: Sequence[float]) -> BarrierCertificate | None:
         """A closed barrier separating two free positions, or None when none exists (they
@@ -599,13 +727,12 @@ class ContactGraph:
                 return None
             best = int(nt[closing[np.argmin(self._non_tree_length[closing])]])
         else:
-            difference = [g - i for i, g in zip(self._wraps(sx, sy), self._wraps(gx, gy))]
+            difference = self._lean_weights(sx, sy, gx, gy)
             for node, parent, edge, sign in self._lean_steps:
                 potential[node] = potential[parent] + sign * difference[edge]
             best, shortest = -1, -1
             for k, length in zip(self._non_tree, self._non_tree_length):
-                u, v = self._lean_ends[k]
-                if potential[u] + difference[k] != potential[v] and (best < 0 or length < shortest):
+                if potential[self._edge_u[k]] + difference[k] != potential[self._edge_v[k]] and (best < 0 or length < shortest):
                     best, shortest = k, length
             if best < 0:
                 return None
@@ -678,6 +805,21 @@ def _adjacency(count: int, u: np.ndarray, v: np.ndarray) -> tuple[list[list[int]
     incident = (order % max(len(u), 1)).tolist()
     start = np.searchsorted(ends[order], np.arange(count + 1)).tolist()
     return [neighbour[start[x] : start[x + 1]] for x in range(count)], [incident[start[x] : start[x + 1]] for x in range(count)]
+
+
+def _has_cycle(count: int, u: list[int], v: list[int]) -> bool:
+    """Whether the multigraph on nodes 0..count-1 with edges u[e] - v[e] has a cycle (a
+    parallel edge counts): union-find, stopping at the first edge that closes one."""
+    root = list(range(count))
+    for a, b in zip(u, v):
+        while root[a] != a:
+            root[a] = a = root[root[a]]
+        while root[b] != b:
+            root[b] = b = root[root[b]]
+        if a == b:
+            return True
+        root[a] = b
+    return False
 
 
 def _peeled_trees(neighbours: list[list[int]]) -> list[bool]:
