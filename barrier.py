@@ -8,8 +8,10 @@ the *skeleton* of E (design note, section 1): a node per C-space disk, one node 
 everything outside B, an edge i-j when D_i and D_j touch, an edge i-OUT for each wall D_i
 reaches. :class:`ContactGraph` builds that graph once per world; its
 :meth:`~ContactGraph.barrier` decides a query in one pass over a spanning forest and returns
-the separating cycle as a :class:`BarrierCertificate`. :func:`find_barrier` is the
-one-call form with the planner's input checks.
+the separating cycle as a :class:`barrier_certificate.BarrierCertificate` (the proof as an
+object, in its own module; re-exported here). :func:`find_barrier` is the one-call form
+with the planner's input checks. The swept angles and winding numbers are
+:func:`geometry.swept_angle` and :func:`geometry.polygon_winding`.
 
 Predicates (touching, reaching a wall, the side of a segment a point lies on) are exact:
 float filters, Fraction arithmetic only near ties (:func:`geometry.within_reach`,
@@ -20,215 +22,24 @@ is used, which the exact side test keeps correct.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 from fractions import Fraction
 from typing import Any, Sequence
 
 import numpy as np
 
-from geometry import exact_sum_sign, grid_index, within_reach
+from barrier_certificate import WALLS, BarrierCertificate, chain_polygon, far_point, wall_routes
+from geometry import exact_sum_sign, grid_index, polygon_winding, swept_angle, swept_angles, within_reach
 from index_arrays import expand_ranges, run_sizes, run_starts, sorted_unique
 from obstacle import DiskObstacleSet, parse_circular_obstacles
 from validation import configuration, workspace
 
 __all__ = ["WALLS", "BarrierCertificate", "ContactGraph", "chain_polygon", "find_barrier"]
 
-#: the walls' names: x = 0, x = Xmax, y = 0, y = Ymax
-WALLS = ("left", "right", "bottom", "top")
-#: the walls counter-clockwise round the box: a route outside it passes them in this order
-_CCW = ("bottom", "right", "top", "left")
 _TWO_PI = 2.0 * math.pi
 #: per wall of WALLS, the sign that turns "reaches" into ">= 0" (column, for broadcasting)
 _WALL_SIDE = np.array([[-1.0], [1.0], [-1.0], [1.0]])
-#: relative rounding bound of the float side test (a cross product of two differences)
-_SIDE_FILTER = 1e-14
 #: coordinates beyond this (after dropping disks that miss the box) could overflow differences
 _LARGEST_COORDINATE = 1e300
-
-
-# ---------------------------------------------------------------------- the certificate
-@dataclass(frozen=True)
-class BarrierCertificate:
-    """A closed chain of obstacles and walls that separates qI from qG: the proof that no
-    path exists.
-
-    Attributes:
-        chain: obstacle indices (positions in the caller's ``circular_obstacles``, plain
-            ints) and wall names (``"left"`` x = 0, ``"right"`` x = Xmax, ``"bottom"``
-            y = 0, ``"top"`` y = Ymax), read cyclically (the last item is followed by the
-            first). Consecutive obstacles touch in C-space (|c_i - c_j| <= r_i + r_j + 2r);
-            an obstacle next to a wall reaches it (left: x_i - r_i <= 2r, right:
-            x_i + r_i >= Xmax - 2r, bottom: y_i - r_i <= 2r, top: y_i + r_i >= Ymax - 2r);
-            consecutive walls are adjacent sides of the box, joined round the corner between
-            them outside the workspace. Walls, if any, come last; no obstacle repeats.
-        around: ``"qG"`` or ``"qI"``: the point the chain encloses, i.e. whose winding is
-            non-zero. If both windings are non-zero (a chain that crosses itself), the one
-            of larger absolute winding, and ``"qG"`` when they are equal and opposite.
-        winding: (winding number about qI, winding number about qG) of :attr:`polygon`,
-            ints; they differ, and the chain is oriented so that the winding about
-            :attr:`around` is positive (counter-clockwise).
-        far_box: ``(x_low, y_low, x_high, y_high)``, the far lines beyond the walls:
-            x = x_low < 0 beyond the left wall, y = y_low < 0 beyond the bottom,
-            x = x_high > Xmax, y = y_high > Ymax.
-        polygon: the chain's polygon as a list of (x, y) vertices, closed implicitly
-            (:func:`chain_polygon`): each obstacle gives its centre; each wall w gives the
-            projection onto w's far line of the obstacle before it (if an obstacle comes
-            before), then the far corner between w and the next wall (if a wall comes
-            next) or the projection onto w's far line of the next obstacle. A
-            construction: it copies centre coordinates and far-line coordinates, so no
-            vertex rounds beyond the far lines themselves (``Xmax + M`` and ``Ymax + M``
-            round to nearest, M = max(Xmax, Ymax)). It lies in the forbidden set: a
-            segment between touching centres lies in the two disks, and the straight
-            piece from a centre to its far line lies in the disk up to the wall and
-            outside the box beyond it.
-
-    ``str(certificate)`` says it in words, e.g. "obstacles 3, 7, 12 and the left wall form
-    a closed barrier around qG".
-    """
-
-    chain: list
-    around: str
-    winding: tuple
-    far_box: tuple
-    polygon: list
-
-    def __str__(self) -> str:
-        obstacles = [str(item) for item in self.chain if not isinstance(item, str)]
-        walls: list[str] = []
-        for item in self.chain:
-            if isinstance(item, str) and item not in walls:
-                walls.append(item)
-        if len(obstacles) == 1:
-            subject = f"obstacle {obstacles[0]}"
-        elif walls:
-            subject = "obstacles " + ", ".join(obstacles)
-        else:
-            subject = "obstacles " + ", ".join(obstacles[:-1]) + " and " + obstacles[-1]
-        if walls:
-            names = walls[0] if len(walls) == 1 else ", ".join(walls[:-1]) + " and " + walls[-1]
-            subject += f" and the {names} wall" + ("s" if len(walls) > 1 else "")
-        return f"{subject} form a closed barrier around {self.around}"
-
-
-def _far_point(x: float, y: float, wall: str, far_box: tuple) -> tuple[float, float]:
-    """The projection of (x, y) onto the far line beyond ``wall``."""
-    x_low, y_low, x_high, y_high = far_box
-    if wall == "left":
-        return (x_low, y)
-    if wall == "right":
-        return (x_high, y)
-    if wall == "bottom":
-        return (x, y_low)
-    return (x, y_high)
-
-
-def _far_corner(first: str, second: str, far_box: tuple) -> tuple[float, float]:
-    """The far corner between two adjacent walls."""
-    x_low, y_low, x_high, y_high = far_box
-    pair = {first, second}
-    if len(pair) != 2 or pair in ({"left", "right"}, {"bottom", "top"}):
-        raise ValueError(f"walls {first!r} and {second!r} are not adjacent sides of the box")
-    x = x_low if "left" in pair else x_high
-    y = y_low if "bottom" in pair else y_high
-    return (x, y)
-
-
-def chain_polygon(chain: Sequence[Any], obstacles: np.ndarray, far_box: tuple) -> list[tuple[float, float]]:
-    """The polygon of a barrier chain, as :class:`BarrierCertificate` defines it.
-
-    Args:
-        chain: obstacle indices and wall names, read cyclically.
-        obstacles: (n, 3) array of (x, y, r_o) (:func:`obstacle.parse_circular_obstacles`).
-        far_box: ``(x_low, y_low, x_high, y_high)``, the far lines.
-
-    Returns:
-        The vertices, a list of (x, y) tuples of floats (the last joins the first).
-    """
-    def centre(item):
-        return float(obstacles[item][0]), float(obstacles[item][1])
-
-    vertices = []
-    count = len(chain)
-    for k, item in enumerate(chain):
-        if not isinstance(item, str):
-            vertices.append(centre(item))
-            continue
-        before, after = chain[k - 1], chain[(k + 1) % count]
-        if not isinstance(before, str):
-            vertices.append(_far_point(*centre(before), item, far_box))
-        if isinstance(after, str):
-            vertices.append(_far_corner(item, after, far_box))
-        else:
-            vertices.append(_far_point(*centre(after), item, far_box))
-    return vertices
-
-
-# --------------------------------------------------------------------- swept angles
-def _side_sign(ax: float, ay: float, bx: float, by: float, px: float, py: float) -> int:
-    """Sign of (a - p) x (b - p), exactly (Fraction arithmetic)."""
-    ux, uy = Fraction(ax) - Fraction(px), Fraction(ay) - Fraction(py)
-    vx, vy = Fraction(bx) - Fraction(px), Fraction(by) - Fraction(py)
-    cross = ux * vy - uy * vx
-    return (cross > 0) - (cross < 0)
-
-
-def _power_of_two_scaled(x: float, y: float) -> tuple[float, float]:
-    """(x, y) times the power of two that brings its larger component into [0.5, 1)."""
-    largest = max(abs(x), abs(y))
-    if largest == 0.0:
-        return x, y
-    exponent = math.frexp(largest)[1]
-    return math.ldexp(x, -exponent), math.ldexp(y, -exponent)
-
-
-def _careful_swept_angle(ax: float, ay: float, bx: float, by: float, px: float, py: float) -> float:
-    """:func:`_swept_angle` where the float side test is unsure: the two vectors rescaled
-    (exactly) so that products neither overflow nor underflow, and for a point nearly on
-    the segment, the side decided in Fraction arithmetic."""
-    ux, uy = _power_of_two_scaled(ax - px, ay - py)
-    vx, vy = _power_of_two_scaled(bx - px, by - py)
-    cross = ux * vy - uy * vx
-    dot = ux * vx + uy * vy
-    angle = math.atan2(cross, dot)
-    if abs(cross) > _SIDE_FILTER * (abs(ux * vy) + abs(uy * vx)) + 1e-300 or dot >= 0.0:
-        return angle  # the side is sure, or the angle is about 0 whichever it is
-    # About +-pi: the side decides which. Exactly on the segment (side 0) means p is not
-    # free; any answer will do, pi is taken.
-    side = _side_sign(ax, ay, bx, by, px, py)
-    return -abs(angle) if side < 0 else abs(angle)
-
-
-def _swept_angle(ax: float, ay: float, bx: float, by: float, px: float, py: float) -> float:
-    """The angle in [-pi, pi] swept by the segment a -> b as seen from p (not on it)."""
-    ux, uy, vx, vy = ax - px, ay - py, bx - px, by - py
-    cross = ux * vy - uy * vx
-    if abs(cross) > _SIDE_FILTER * (abs(ux * vy) + abs(uy * vx)) + 1e-300:
-        return math.atan2(cross, ux * vx + uy * vy)
-    return _careful_swept_angle(ax, ay, bx, by, px, py)
-
-
-def _swept_angles(ax: np.ndarray, ay: np.ndarray, bx: np.ndarray, by: np.ndarray, px: float, py: float) -> np.ndarray:
-    """:func:`_swept_angle` for arrays of segments (shape (P,)) and one point."""
-    ux, uy, vx, vy = ax - px, ay - py, bx - px, by - py
-    with np.errstate(over="ignore", invalid="ignore", under="ignore"):
-        a, b = ux * vy, uy * vx
-        cross = a - b
-        angle = np.arctan2(cross, ux * vx + uy * vy)
-        sure = np.abs(cross) > _SIDE_FILTER * (np.abs(a) + np.abs(b)) + 1e-300
-    unsure = (~sure).nonzero()[0]
-    for k in unsure.tolist():
-        angle[k] = _careful_swept_angle(float(ax[k]), float(ay[k]), float(bx[k]), float(by[k]), px, py)
-    return angle
-
-
-def _polygon_winding(vertices: Sequence[tuple[float, float]], px: float, py: float) -> int:
-    """Winding number of the closed polygon about p (not on it)."""
-    total = 0.0
-    previous = vertices[-1]
-    for vertex in vertices:
-        total += _swept_angle(previous[0], previous[1], vertex[0], vertex[1], px, py)
-        previous = vertex
-    return round(total / _TWO_PI)
 
 
 # ------------------------------------------------------------------- the contact graph
@@ -635,7 +446,7 @@ class ContactGraph:
         if wall < 0:
             return [a + b]
         x_low, y_low, x_high, y_high = self.far_box
-        far = _far_point(a[0], a[1], WALLS[wall], self.far_box)
+        far = far_point(a[0], a[1], WALLS[wall], self.far_box)
         if wall in (0, 2):  # left, bottom: straight to the hub
             return [a + far, far + b]
         turn = (x_high, y_low) if wall == 1 else (x_low, y_high)
@@ -675,7 +486,7 @@ class ContactGraph:
         p - (theta_v - theta_u)) / 2 pi, an integer; theta is each node's direction from p.
         The sum over a closed walk is its winding number about p (the thetas telescope)."""
         theta = np.arctan2(self._node_y - py, self._node_x - px)
-        swept = _swept_angles(self._piece_ax, self._piece_ay, self._piece_bx, self._piece_by, px, py)
+        swept = swept_angles(self._piece_ax, self._piece_ay, self._piece_bx, self._piece_by, px, py)
         total = np.bincount(self._piece_edge, weights=swept, minlength=len(self._edge_u))
         return np.rint((total - theta[self._edge_v] + theta[self._edge_u]) / _TWO_PI).astype(np.int64)
 
@@ -690,8 +501,8 @@ class ContactGraph:
         for e, u, v, pieces in self._lean_edges:
             total_s = total_g = 0.0
             for ax, ay, bx, by in pieces:
-                total_s += _swept_angle(ax, ay, bx, by, sx, sy)
-                total_g += _swept_angle(ax, ay, bx, by, gx, gy)
+                total_s += swept_angle(ax, ay, bx, by, sx, sy)
+                total_g += swept_angle(ax, ay, bx, by, gx, gy)
             weights[e] = round((total_g - theta_g[v] + theta_g[u]) / _TWO_PI) - round((total_s - theta_s[v] + theta_s[u]) / _TWO_PI)
         return weights
 
@@ -767,14 +578,14 @@ class ContactGraph:
             entering = self._edge_wall[edges[position - 1]]
             leaving = self._edge_wall[edges[position]]
             items.append(None)  # where the walls go
-            routes = _wall_routes(entering, leaving)
+            routes = wall_routes(entering, leaving)
         best = None
         for route in routes:
             chain = []
             for item in items:
                 chain.extend(route if item is None else [item])
             polygon = chain_polygon(chain, self.obstacles, self.far_box)
-            winding = (_polygon_winding(polygon, *start), _polygon_winding(polygon, *goal))
+            winding = (polygon_winding(polygon, *start), polygon_winding(polygon, *goal))
             key = (abs(winding[0]) + abs(winding[1]), len(chain))
             if winding[0] != winding[1] and (best is None or key < best[0]):
                 best = (key, chain, winding)
@@ -840,25 +651,6 @@ def _peeled_trees(neighbours: list[list[int]]) -> list[bool]:
                 if degree[w] == 1:
                     stack.append(w)
     return removed
-
-
-def _wall_routes(entering: str, leaving: str) -> list[list[str]]:
-    """The routes round the outside of the box from wall ``entering`` to wall ``leaving``:
-    counter-clockwise and clockwise (and straight along the far line for one wall)."""
-    forward = list(_CCW)
-    backward = forward[::-1]
-    routes = []
-    for order in (forward, backward):
-        start = order.index(entering)
-        walk = [entering]
-        while True:
-            walk.append(order[(start + len(walk)) % 4])
-            if walk[-1] == leaving:
-                break
-        routes.append(walk)
-    if entering == leaving:
-        routes.insert(0, [entering])
-    return routes
 
 
 # ------------------------------------------------------------------------ one call

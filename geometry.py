@@ -10,7 +10,9 @@ dimensionless, 0 at a segment's origin and 1 at its destination.
 
 from __future__ import annotations
 
+import math
 from fractions import Fraction
+from typing import Sequence
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -34,6 +36,10 @@ __all__ = [
     "grid_index",
     "within_reach",
     "exact_sum_sign",
+    "side_sign",
+    "swept_angle",
+    "swept_angles",
+    "polygon_winding",
 ]
 
 
@@ -360,3 +366,79 @@ def exact_sum_sign(terms: ArrayLike) -> np.ndarray:
             flat[i] = (exact > 0) - (exact < 0)
         sign = flat.reshape(sign.shape)
     return sign
+
+
+# ------------------------------------------------------------------------ swept angles
+# Winding numbers from swept angles: the angles are floats, but only their rounding to
+# whole turns is used, and the one place where rounding could flip that (a point nearly
+# on a segment, seen at about +-pi) is decided by an exact side test.
+
+#: relative rounding bound of the float side test (a cross product of two differences)
+_SIDE_FILTER = 1e-14
+
+
+def side_sign(ax: float, ay: float, bx: float, by: float, px: float, py: float) -> int:
+    """Sign of (a - p) x (b - p), exactly (Fraction arithmetic)."""
+    ux, uy = Fraction(ax) - Fraction(px), Fraction(ay) - Fraction(py)
+    vx, vy = Fraction(bx) - Fraction(px), Fraction(by) - Fraction(py)
+    cross = ux * vy - uy * vx
+    return (cross > 0) - (cross < 0)
+
+
+def _power_of_two_scaled(x: float, y: float) -> tuple[float, float]:
+    """(x, y) times the power of two that brings its larger component into [0.5, 1)."""
+    largest = max(abs(x), abs(y))
+    if largest == 0.0:
+        return x, y
+    exponent = math.frexp(largest)[1]
+    return math.ldexp(x, -exponent), math.ldexp(y, -exponent)
+
+
+def _carefulswept_angle(ax: float, ay: float, bx: float, by: float, px: float, py: float) -> float:
+    """:func:`swept_angle` where the float side test is unsure: the two vectors rescaled
+    (exactly) so that products neither overflow nor underflow, and for a point nearly on
+    the segment, the side decided in Fraction arithmetic."""
+    ux, uy = _power_of_two_scaled(ax - px, ay - py)
+    vx, vy = _power_of_two_scaled(bx - px, by - py)
+    cross = ux * vy - uy * vx
+    dot = ux * vx + uy * vy
+    angle = math.atan2(cross, dot)
+    if abs(cross) > _SIDE_FILTER * (abs(ux * vy) + abs(uy * vx)) + 1e-300 or dot >= 0.0:
+        return angle  # the side is sure, or the angle is about 0 whichever it is
+    # About +-pi: the side decides which. Exactly on the segment (side 0) means p is not
+    # free; any answer will do, pi is taken.
+    side = side_sign(ax, ay, bx, by, px, py)
+    return -abs(angle) if side < 0 else abs(angle)
+
+
+def swept_angle(ax: float, ay: float, bx: float, by: float, px: float, py: float) -> float:
+    """The angle in [-pi, pi] swept by the segment a -> b as seen from p (not on it)."""
+    ux, uy, vx, vy = ax - px, ay - py, bx - px, by - py
+    cross = ux * vy - uy * vx
+    if abs(cross) > _SIDE_FILTER * (abs(ux * vy) + abs(uy * vx)) + 1e-300:
+        return math.atan2(cross, ux * vx + uy * vy)
+    return _carefulswept_angle(ax, ay, bx, by, px, py)
+
+
+def swept_angles(ax: np.ndarray, ay: np.ndarray, bx: np.ndarray, by: np.ndarray, px: float, py: float) -> np.ndarray:
+    """:func:`swept_angle` for arrays of segments (shape (P,)) and one point."""
+    ux, uy, vx, vy = ax - px, ay - py, bx - px, by - py
+    with np.errstate(over="ignore", invalid="ignore", under="ignore"):
+        a, b = ux * vy, uy * vx
+        cross = a - b
+        angle = np.arctan2(cross, ux * vx + uy * vy)
+        sure = np.abs(cross) > _SIDE_FILTER * (np.abs(a) + np.abs(b)) + 1e-300
+    unsure = (~sure).nonzero()[0]
+    for k in unsure.tolist():
+        angle[k] = _carefulswept_angle(float(ax[k]), float(ay[k]), float(bx[k]), float(by[k]), px, py)
+    return angle
+
+
+def polygon_winding(vertices: Sequence[tuple[float, float]], px: float, py: float) -> int:
+    """Winding number of the closed polygon about p (not on it)."""
+    total = 0.0
+    previous = vertices[-1]
+    for vertex in vertices:
+        total += swept_angle(previous[0], previous[1], vertex[0], vertex[1], px, py)
+        previous = vertex
+    return round(total / (2.0 * math.pi))

@@ -17,6 +17,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import barrier
+import geometry
 import midterm
 from barrier import BarrierCertificate, ContactGraph, find_barrier
 from barrier_checker import certificate_problems, touch
@@ -228,24 +229,24 @@ def test_swept_angle_of_a_point_a_few_ulps_off_the_segment(ax, ay, bx, by, t, ul
         return  # an underflow: the scaled points are not the same configuration
     side = _exact_side(scaled[:2], scaled[2:4], scaled[4:])
     on_segment_line = side == 0
-    angle = barrier._swept_angle(*scaled)
-    vector = barrier._swept_angles(*(np.array([v]) for v in scaled[:4]), *scaled[4:])
+    angle = geometry.swept_angle(*scaled)
+    vector = geometry.swept_angles(*(np.array([v]) for v in scaled[:4]), *scaled[4:])
     assert vector[0] == angle
     if on_segment_line or math.hypot(bx - ax, by - ay) < 1e-3:
         return
     assert abs(angle) > 3.0, (angle, side)
     assert (angle > 0) == (side > 0), (angle, side)
-    assert angle == barrier._swept_angle(ax, ay, bx, by, px, py)
+    assert angle == geometry.swept_angle(ax, ay, bx, by, px, py)
 
 
 def test_swept_angle_far_from_the_segment():
-    assert barrier._swept_angle(1.0, 0.0, 0.0, 1.0, 0.0, 0.0) == pytest.approx(math.pi / 2)
-    assert barrier._swept_angle(0.0, 1.0, 1.0, 0.0, 0.0, 0.0) == pytest.approx(-math.pi / 2)
-    assert barrier._swept_angle(1.0, 0.0, 2.0, 0.0, 0.0, 0.0) == 0.0  # on the line, outside
-    assert barrier._swept_angle(1.0, 1.0, 1.0, 1.0, 0.0, 0.0) == 0.0  # a point
+    assert geometry.swept_angle(1.0, 0.0, 0.0, 1.0, 0.0, 0.0) == pytest.approx(math.pi / 2)
+    assert geometry.swept_angle(0.0, 1.0, 1.0, 0.0, 0.0, 0.0) == pytest.approx(-math.pi / 2)
+    assert geometry.swept_angle(1.0, 0.0, 2.0, 0.0, 0.0, 0.0) == 0.0  # on the line, outside
+    assert geometry.swept_angle(1.0, 1.0, 1.0, 1.0, 0.0, 0.0) == 0.0  # a point
     # Products underflow: the side is decided in rationals ((a - p) x (b - p) > 0 here).
-    assert barrier._swept_angle(1e-300, 0.0, -1e-300, 1e-310, 0.0, 1e-320) == pytest.approx(math.pi - 1e-10, abs=1e-12)
-    assert barrier._swept_angle(1e-300, 0.0, -1e-300, -1e-310, 0.0, -1e-320) == pytest.approx(-math.pi + 1e-10, abs=1e-12)
+    assert geometry.swept_angle(1e-300, 0.0, -1e-300, 1e-310, 0.0, 1e-320) == pytest.approx(math.pi - 1e-10, abs=1e-12)
+    assert geometry.swept_angle(1e-300, 0.0, -1e-300, -1e-310, 0.0, -1e-320) == pytest.approx(-math.pi + 1e-10, abs=1e-12)
 
 
 # ----------------------------------------------------------------------- degenerate cases
