@@ -38,6 +38,18 @@ CHECK_EVERY = 64
 REFINE_ROUNDS = 24
 #: searches (the first and those after banning edges) before giving up on a polyline
 MAX_SEARCHES = 6
+#: a polyline must clear every disk by this many ulps of the largest coordinate (see _PolylineChecker)
+MARGIN_ULPS = 4.0
+#: the largest chord angle (radians), whatever the length tolerance
+MAX_CHORD_ANGLE = 1.0
+#: chords one arc may add to its tolerance-driven count by halving chords near tight gaps
+LOCAL_CHORDS = 256
+#: chords in one polyline at most; the length tolerance may not ask for more
+MAX_CHORDS = 50_000
+#: a chord narrower than this (radians) is not halved further near a gap
+MIN_CHORD_ANGLE = 1e-10
+#: an arc widened by this (radians) on each side decides which neighbours limit delta
+NEAR_ARC = 0.05
 
 
 def shortest_path(
@@ -97,10 +109,13 @@ def shortest_path(
         expansions = spent
         if nodes is None:
             return graph, [], result(False, stop, expansions, [], None)
-        path, bad_edges, info = _free_polyline(graph, nodes, sweeps, optimum, clearance, tolerance, checker, start, goal)
+        path, bad_edges, info, stop = _free_polyline(graph, nodes, sweeps, optimum, clearance, tolerance, checker, start, goal, termination, expansions)
         details.update(info, searches=search + 1)
         if path is not None:
             return graph, path, result(True, "solved", expansions, path, optimum)
+        if stop is not None:
+            details["optimal_length_unrealised"] = optimum
+            return graph, [], result(False, stop, expansions, [], None)
         banned.update(bad_edges)
     details["optimal_length_unrealised"] = optimum
     return graph, [], result(False, "no strictly free polyline found near the optimum (degenerate tangencies)", expansions, [], None)
@@ -149,14 +164,20 @@ def _astar(graph: TangentGraph, banned: set, termination: TerminationCondition |
 
 
 class _PolylineChecker:
-    """The exact test of a whole polyline: vertices in the closed box, every segment
-    strictly farther than R_k from every centre (floats, as DiskObstacleSet.segment_free)."""
+    """The test of a whole polyline: vertices in the closed box, every segment farther than
+    R_k from every centre by more than the rounding of any float evaluation (MARGIN_ULPS
+    ulps of the largest coordinate M): d^2 - R_k^2 > 2 R_k MARGIN_ULPS eps M. A segment it
+    accepts is strictly free in exact arithmetic and under a float check done in absolute
+    coordinates (as tests/exact_checker.py does); one grazing a disk by less is refused."""
 
     def __init__(self, obstacles: np.ndarray, r: float, X: float, Y: float):
         obstacles = np.asarray(obstacles, dtype=float).reshape(-1, 3)
         self.bounds = (r, X - r, r, Y - r)
         self.cx, self.cy = obstacles[:, 0].copy(), obstacles[:, 1].copy()
-        self.R2 = (obstacles[:, 2] + r) ** 2
+        R = obstacles[:, 2] + r
+        self.R2 = R**2
+        M = max(abs(X), abs(Y), float((np.abs(obstacles[:, :2]).max(axis=1) + R).max()) if len(R) else 0.0)
+        self.margin = 2.0 * MARGIN_ULPS * np.finfo(float).eps * M * R
 
     def failures(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """(bad vertex indices, bad segment indices) of the polyline ``points`` (m, 2)."""
@@ -178,7 +199,7 @@ class _PolylineChecker:
                 t = -(fx * dx + fy * dy) / np.where(len_sq > 0.0, len_sq, 1.0)
                 t = np.minimum(np.maximum(t, 0.0), 1.0)
                 ex, ey = fx + t * dx, fy + t * dy
-                bad[s:e] = ~((ex * ex + ey * ey - self.R2[None, :]) > 0.0).all(axis=1)
+                bad[s:e] = ~((ex * ex + ey * ey - self.R2[None, :]) > self.margin[None, :]).all(axis=1)
         return bad_vertices, np.flatnonzero(bad)
 
 
@@ -246,50 +267,65 @@ def _common_tangent(graph: TangentGraph, a, b, grow: float):
     return (ax - sa * ra * mx, ay - sa * ra * my), (bx - sb * rb * mx, by - sb * rb * my)
 
 
-def _free_polyline(graph, nodes, sweeps, optimum, clearance, tolerance, checker, start, goal):
+def _free_polyline(graph, nodes, sweeps, optimum, clearance, tolerance, checker, start, goal, termination=None, expansions=0):
     """Turn the optimum into a strictly free polyline (see the module docs).
 
-    Returns (path or None, graph edges to ban when None, details).
+    Returns (path or None, graph edges to ban when None, details, reason to stop or None).
+    The reason is set when refining must end for every search (the clock, or more than
+    :data:`MAX_CHORDS` chords); the work is bounded by REFINE_ROUNDS builds of at most
+    MAX_CHORDS chords each.
     """
     elements, edges = _visits(graph, nodes, sweeps)
     circles = [k for k, el in enumerate(elements) if el[0] == "circle"]
     scale = max(graph.bounds[1], graph.bounds[3], 1.0)
-    # delta: at most the clearance and a quarter of the gaps next to the circles passed.
+    theta_tol = min(math.sqrt(6.0 * tolerance), MAX_CHORD_ANGLE)
     delta = clearance if clearance > 0.0 else 1e-10 * scale
-    if circles and graph.n > 1:
-        for k in circles:
-            i = elements[k][1]
-            d = np.hypot(graph.cx - graph.cx[i], graph.cy - graph.cy[i]) - graph.R - graph.R[i]
-            d[i] = np.inf
-            d = d[d > 0.0]
-            if d.size:
-                delta = min(delta, 0.25 * float(d.min()))
-    delta = max(delta, 1e-13 * scale)
-    theta = {k: math.sqrt(6.0 * tolerance) for k in circles}  # chord angle per circle
-    xmin, xmax, ymin, ymax = graph.bounds
+    # Neighbours each circle's polygon could reach (an upper bound: delta and chords only shrink).
+    near = {}
     for k in circles:
         i = elements[k][1]
-        cx, cy, R = float(graph.cx[i]), float(graph.cy[i]), float(graph.R[i])
-        d = np.hypot(graph.cx - cx, graph.cy - cy) - graph.R - R
-        d[i] = np.inf
-        walls = np.array([cx - xmin, xmax - cx, cy - ymin, ymax - cy]) - R
-        d = np.concatenate((d, walls))
-        d = d[d > 0.0]
-        if d.size:
-            # the chord bulge R (1 / cos(theta / 2) - 1) ~ R theta^2 / 8 below half the gap
-            theta[k] = min(theta[k], math.sqrt(4.0 * float(d.min()) / float(graph.R[i])))
+        R = float(graph.R[i])
+        near[k] = _neighbours(graph, i, delta + (R + delta) * (1.0 / math.cos(0.5 * theta_tol) - 1.0))
+    # delta: at most the clearance and a quarter of the gaps the path passes - only gaps near the
+    # arcs (their windows meet the arc widened by NEAR_ARC) and between consecutive circles.
+    for k in circles:
+        el = elements[k]
+        i = el[1]
+        R = float(graph.R[i])
+        a0, sweep = graph.angle[el[3]], el[2]
+        reach = R + delta + (R + delta) * (1.0 / math.cos(0.5 * theta_tol) - 1.0)
+        for nb in near[k]:
+            gap = nb[2] - nb[3] - R if nb[0] == "disk" else nb[2] - R
+            if gap > 0.0 and _arc_distance(_arc_angle(nb[1], a0, sweep), abs(sweep)) <= _window(nb, reach) + NEAR_ARC:
+                delta = min(delta, 0.25 * gap)
+    for a, b in zip(elements, elements[1:]):
+        if a[0] == "circle" and b[0] == "circle" and a[1] != b[1]:
+            i, j = a[1], b[1]
+            gap = math.hypot(float(graph.cx[i] - graph.cx[j]), float(graph.cy[i] - graph.cy[j])) - float(graph.R[i]) - float(graph.R[j])
+            if gap > 0.0:
+                delta = min(delta, 0.25 * gap)
+    theta = {k: theta_tol for k in circles}  # the largest chord angle per circle
     last_bad: list = []
     for _round in range(REFINE_ROUNDS):
-        points, owner = _build(graph, elements, delta, theta, start, goal)
+        if termination is not None and _round:
+            # asked with the expansions the search already had approved: only the clock stops here
+            stop = termination.reason(expansions - expansions % CHECK_EVERY)
+            if stop is not None:
+                return None, set(), dict(delta=delta, refine_rounds=_round), stop
+        points, owner = _build(graph, elements, delta, theta, near, start, goal)
         if points is None:
             delta *= 0.25
             continue
+        if points == "too many":
+            if last_bad:
+                break  # refining a failure ran out of chords: ban the edges next to it
+            return None, set(), dict(delta=delta, refine_rounds=_round + 1), f"the length tolerance {tolerance:g} needs more than {MAX_CHORDS} chords"
         arr = np.array(points)
         bad_vertices, bad_segments = checker.failures(arr)
         length = float(np.hypot(*(arr[1:] - arr[:-1]).T).sum())
         if bad_vertices.size == 0 and bad_segments.size == 0:
             if length <= (1.0 + tolerance) * optimum:
-                return [(float(q[0]), float(q[1])) for q in points], [], dict(delta=delta, chords=len(points) - 1, refine_rounds=_round + 1)
+                return [(float(q[0]), float(q[1])) for q in points], [], dict(delta=delta, chords=len(points) - 1, refine_rounds=_round + 1), None
             for k in circles:
                 theta[k] *= 0.5
             continue
@@ -309,43 +345,161 @@ def _free_polyline(graph, nodes, sweeps, optimum, clearance, tolerance, checker,
             ban.add(edges[k])
         if k + 1 < len(edges) and edges[k + 1] is not None:
             ban.add(edges[k + 1])
-    return None, ban, dict(delta=delta)
+    return None, ban, dict(delta=delta), None
 
 
-def _build(graph, elements, delta, theta, start, goal):
+def _neighbours(graph, i: int, reach: float) -> list[tuple]:
+    """What circle i's grown polygon could meet: ("disk", direction, distance d, R_k) for the
+    other disks with d - R_k - R_i < reach (overlapping ones too), ("wall", outward normal
+    direction, distance from c_i to the wall line) for walls closer than R_i + reach."""
+    cx, cy, R = float(graph.cx[i]), float(graph.cy[i]), float(graph.R[i])
+    found = []
+    if graph.n > 1:
+        dx, dy = graph.cx - cx, graph.cy - cy
+        d = np.hypot(dx, dy)
+        for k in np.flatnonzero(d - graph.R - R < reach).tolist():
+            if k != i and d[k] > 0.0:
+                found.append(("disk", math.atan2(float(dy[k]), float(dx[k])), float(d[k]), float(graph.R[k])))
+    xmin, xmax, ymin, ymax = graph.bounds
+    for dist, direction in ((cx - xmin, math.pi), (xmax - cx, 0.0), (cy - ymin, -0.5 * math.pi), (ymax - cy, 0.5 * math.pi)):
+        if dist - R < reach:
+            found.append(("wall", direction, dist))
+    return found
+
+
+def _arc_angle(direction: float, a_in: float, sweep: float) -> float:
+    """``direction`` as an arc parameter: the angle from a_in in the sense of sweep, in [0, 2 pi)."""
+    u = (direction - a_in) if sweep >= 0.0 else (a_in - direction)
+    return u % (2.0 * math.pi)
+
+
+def _arc_distance(u: float, lo: float, hi: float | None = None) -> float:
+    """Angular distance (radians, at most pi) from the arc parameter u to [lo, hi]; with one
+    bound given, to [0, lo]."""
+    if hi is None:
+        lo, hi = 0.0, lo
+    two_pi = 2.0 * math.pi
+    a = (u - lo) % two_pi
+    if a <= hi - lo:
+        return 0.0
+    return min(a - (hi - lo), (lo - u) % two_pi)
+
+
+def _window(nb: tuple, reach: float) -> float:
+    """Half-width (radians) of the directions from c_i in which the circle of radius ``reach``
+    about c_i meets neighbour ``nb`` (pi: all of them)."""
+    if nb[0] == "wall":
+        return math.acos(max(-1.0, min(1.0, nb[2] / reach)))
+    _, _, d, Rk = nb
+    if Rk >= d:
+        return math.pi
+    if d * d - Rk * Rk <= reach * reach:
+        return math.asin(Rk / d)
+    return math.acos(max(-1.0, min(1.0, (reach * reach + d * d - Rk * Rk) / (2.0 * reach * d))))
+
+
+def _clearance(nb: tuple, off: float, rho: float, rho_out: float) -> float:
+    """Least distance from neighbour nb to the annular sector of radii [rho, rho_out] about c_i
+    whose directions lie within ``off`` radians of nb's direction (negative: they meet).
+    Rounding: a few ulps of the distances."""
+    if nb[0] == "wall":
+        return nb[2] - rho_out * math.cos(off) if off < 0.5 * math.pi else nb[2]
+    _, _, d, Rk = nb
+    p = d * math.cos(off) if off > 0.0 else d
+    q = min(max(p, rho), rho_out)
+    s = math.sin(0.5 * off)
+    # |c_k - q u|^2 = (d - q)^2 + 4 d q sin^2(off / 2), without cancellation
+    return math.sqrt((d - q) ** 2 + 4.0 * d * q * s * s) - Rk
+
+
+def _tangent_angles(sweep_abs: float, step_cap: float, rho: float, nbs: list, u_of: list, limit: int):
+    """Tangent-point parameters 0 = t_0 < ... < t_m = sweep_abs of the circumscribed polygon.
+
+    Uniform chords of at most ``step_cap`` radians, split at the direction of every neighbour
+    inside the arc (there a chord, not a vertex, faces the neighbour), then each chord halved
+    while its tent (the annular sector [t_j, t_j+1] x [rho, rho / cos(half)]) comes closer to
+    a neighbour than half the room the grown circle has there. The halving stops at
+    MIN_CHORD_ANGLE or ``limit`` chords in all; the exact check decides what is left.
+    """
+    cuts = sorted({u for u in u_of if 0.0 < u < sweep_abs})
+    bounds = [0.0] + cuts + [sweep_abs]
+    ts = [0.0]
+    for lo, hi in zip(bounds, bounds[1:]):
+        count = max(1, math.ceil((hi - lo) / step_cap))
+        step = (hi - lo) / count
+        ts.extend(lo + m * step for m in range(1, count))
+        ts.append(hi)
+    if not nbs:
+        return ts
+    out = [0.0]
+    stack = [(b, a) for a, b in zip(ts, ts[1:])][::-1]  # (hi, lo), next interval on top
+    chords = len(ts) - 1
+    while stack:
+        hi, lo = stack.pop()
+        if chords < limit and hi - lo > MIN_CHORD_ANGLE:
+            rho_out = rho / math.cos(0.5 * (hi - lo))
+            tight = False
+            for nb, u in zip(nbs, u_of):
+                off = _arc_distance(u, lo, hi)
+                room = _clearance(nb, off, rho, rho)
+                # room <= 0: the grown arc itself meets nb there; shorter chords cannot help
+                if room > 0.0 and _clearance(nb, off, rho, rho_out) < 0.5 * room:
+                    tight = True
+                    break
+            if tight:
+                mid = 0.5 * (lo + hi)
+                stack.append((hi, mid))
+                stack.append((mid, lo))
+                chords += 1
+                continue
+        out.append(hi)
+    return out
+
+
+def _build(graph, elements, delta, theta, near, start, goal):
     """The polyline for one delta and chord angles; (points, owner) where owner[s] lists the
-    elements segment s belongs to. (None, None) when a grown tangent does not exist."""
+    elements segment s belongs to. (None, None) when a grown tangent does not exist,
+    ("too many", None) when the chord angles ask for more than MAX_CHORDS chords."""
     tangents = []
     for a, b in zip(elements, elements[1:]):
         t = _common_tangent(graph, a, b, delta)
         if t is None:
             return None, None
         tangents.append(t)
-    points = [start]
-    owner: list[list[int]] = []
+    arcs = []
     for k, el in enumerate(elements):
-        if el[0] == "point":
-            if k == len(elements) - 1:
-                owner.append([k - 1, k])
-                points.append(goal)
+        if el[0] != "circle":
             continue
-        i, sweep = el[1], el[2]
-        cx, cy, rho = float(graph.cx[i]), float(graph.cy[i]), float(graph.R[i]) + delta
-        entry = tangents[k - 1][1]
-        leave = tangents[k][0]
+        i = el[1]
+        cx, cy = float(graph.cx[i]), float(graph.cy[i])
+        entry, leave = tangents[k - 1][1], tangents[k][0]
         a_in = math.atan2(entry[1] - cy, entry[0] - cx)
         a_out = math.atan2(leave[1] - cy, leave[0] - cx)
-        old_in = graph.angle[el[3]]
-        old_out = graph.angle[el[4]]
-        change = ((a_out - old_out) - (a_in - old_in) + math.pi) % (2.0 * math.pi) - math.pi
-        sweep = sweep + change
-        count = max(1, math.ceil(abs(sweep) / theta[k]))
-        step = sweep / count
-        radius = rho / math.cos(0.5 * step)
+        change = ((a_out - graph.angle[el[4]]) - (a_in - graph.angle[el[3]]) + math.pi) % (2.0 * math.pi) - math.pi
+        arcs.append((k, a_in, el[2] + change))
+    if sum(math.ceil(abs(sweep) / theta[k]) for k, _, sweep in arcs) > MAX_CHORDS:
+        return "too many", None
+    budget = MAX_CHORDS
+    points = [start]
+    owner: list[list[int]] = []
+    for k, a_in, sweep in arcs:
+        el = elements[k]
+        i = el[1]
+        cx, cy, rho = float(graph.cx[i]), float(graph.cy[i]), float(graph.R[i]) + delta
+        sign = 1.0 if sweep >= 0.0 else -1.0
+        base = math.ceil(abs(sweep) / theta[k])
+        limit = min(base + LOCAL_CHORDS, budget)
+        u_of = [_arc_angle(nb[1], a_in, sweep) for nb in near[k]]
+        ts = _tangent_angles(abs(sweep), theta[k], rho, near[k], u_of, limit)
+        budget -= len(ts) - 1
         owner.append([k - 1, k])  # the segment arriving at this circle
-        for m in range(count):
-            ang = a_in + (m + 0.5) * step
+        for m in range(len(ts) - 1):
+            half = 0.5 * (ts[m + 1] - ts[m])
+            ang = a_in + sign * (ts[m] + half)
+            radius = rho / math.cos(half)
             points.append((cx + radius * math.cos(ang), cy + radius * math.sin(ang)))
             if m:
                 owner.append([k])
+    owner.append([len(elements) - 2, len(elements) - 1])
+    points.append(goal)
     return points, owner
