@@ -385,12 +385,17 @@ def _arc_distance(u: float, lo: float, hi: float | None = None) -> float:
     return min(a - (hi - lo), (lo - u) % two_pi)
 
 
-def _window(nb: tuple, reach: float) -> float:
+def _window(nb: tuple, reach: float, grow: float = 0.0) -> float:
     """Half-width (radians) of the directions from c_i in which the circle of radius ``reach``
-    about c_i meets neighbour ``nb`` (pi: all of them)."""
+    about c_i comes within ``grow`` of neighbour ``nb`` (pi: all of them; -1: none)."""
     if nb[0] == "wall":
-        return math.acos(max(-1.0, min(1.0, nb[2] / reach)))
+        c = (nb[2] - grow) / reach
+        return -1.0 if c > 1.0 and grow > 0.0 else math.acos(max(-1.0, min(1.0, c)))
     _, _, d, Rk = nb
+    if grow > 0.0:
+        # the circle against the disk grown by ``grow``
+        c = (reach * reach + d * d - (Rk + grow) ** 2) / (2.0 * reach * d)
+        return -1.0 if c > 1.0 else math.acos(max(-1.0, c))
     if Rk >= d:
         return math.pi
     if d * d - Rk * Rk <= reach * reach:
@@ -489,8 +494,16 @@ def _build(graph, elements, delta, theta, near, start, goal):
         sign = 1.0 if sweep >= 0.0 else -1.0
         base = math.ceil(abs(sweep) / theta[k])
         limit = min(base + LOCAL_CHORDS, budget)
-        u_of = [_arc_angle(nb[1], a_in, sweep) for nb in near[k]]
-        ts = _tangent_angles(abs(sweep), theta[k], rho, near[k], u_of, limit)
+        # only neighbours closer than twice the largest bulge to the arc can make a tent tight
+        # (a tent's clearance is at least the room minus the bulge)
+        double_bulge = 2.0 * rho * (1.0 / math.cos(0.5 * min(theta[k], abs(sweep))) - 1.0)
+        nbs, u_of = [], []
+        for nb in near[k]:
+            u = _arc_angle(nb[1], a_in, sweep)
+            if _arc_distance(u, abs(sweep)) <= _window(nb, rho, double_bulge):
+                nbs.append(nb)
+                u_of.append(u)
+        ts = _tangent_angles(abs(sweep), theta[k], rho, nbs, u_of, limit)
         budget -= len(ts) - 1
         owner.append([k - 1, k])  # the segment arriving at this circle
         for m in range(len(ts) - 1):

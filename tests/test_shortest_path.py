@@ -224,3 +224,85 @@ def test_small_world_tables_match_the_lazy_search(seed, monkeypatch):
     assert tables.solved == lazy.solved
     if lazy.solved:
         assert tables.optimal_length == pytest.approx(lazy.optimal_length, rel=1e-12)
+
+
+def _near_touching(world, gap, side):
+    """``world`` plus a disk whose C-space gap to the circle at the path's sharpest turn is
+    ``gap``: on the turn's side ("arc": the path passes the gap or goes round) or opposite
+    it ("back"). None when the new disk would cover start or goal."""
+    r, X, Y, obstacles, start, goal = world
+    p = _solve(*world)[1]
+    turns = []
+    for a, b, c in zip(p, p[1:], p[2:]):
+        u, v = (b[0] - a[0], b[1] - a[1]), (c[0] - b[0], c[1] - b[1])
+        turns.append((abs(math.atan2(u[0] * v[1] - u[1] * v[0], u[0] * v[0] + u[1] * v[1])), b))
+    b = max(turns)[1]
+    ox, oy, ro = min(obstacles, key=lambda o: math.dist(b, o[:2]) - o[2])
+    angle = math.atan2(b[1] - oy, b[0] - ox) + (math.pi if side == "back" else 0.0)
+    rk = 0.4
+    dist = ro + r + rk + r + gap
+    new = (ox + dist * math.cos(angle), oy + dist * math.sin(angle), rk)
+    if any(math.dist(q, new[:2]) <= rk + r + 1e-6 for q in (start, goal)):
+        return None
+    return r, X, Y, obstacles + [new], start, goal
+
+
+@pytest.mark.parametrize("gap", [1e-12, 1e-13, 1e-15])
+@pytest.mark.parametrize("side", ["arc", "back"])
+@pytest.mark.parametrize("seed", range(3))
+def test_near_touching_disks_give_few_chords(seed, side, gap):
+    """A disk within ~1e-13 of touching a circle the path turns on: the chord angle is
+    local to that disk's window, so the polyline stays small (it took 440 000 vertices at
+    1e-12 and ran out of memory at 1e-13 when the chord angle came from the smallest gap).
+    Bound: ~82 chords per full turn at tolerance 1e-3 plus ~40 halvings per tight gap."""
+    world = _near_touching(_random_world(seed, 68, size=20.0, r=0.2), gap, side)
+    assert world is not None
+    r, X, Y, obstacles, start, goal = world
+    G, p, result = _solve(r, X, Y, obstacles, start, goal)
+    _assert_good(r, X, Y, obstacles, start, goal, p, result)
+    assert len(p) < 150
+
+
+def test_one_circle_with_a_near_touching_neighbour_on_the_arc():
+    obstacles = [(5.0, 5.0, 1.0)]
+    start, goal = (1.0, 4.0), (9.0, 5.5)
+    for gap in (1e-9, 1e-12, 1e-14):
+        world = _near_touching((0.5, 10.0, 10.0, obstacles, start, goal), gap, "arc")
+        G, p, result = _solve(*world)
+        _assert_good(*world, p, result)
+        assert len(p) < 100
+
+
+def _needle_gap_world():
+    """examples/needle_gap.json: a wall of disks with one C-space gap 1e-6 wide."""
+    import json
+    import pathlib
+
+    data = json.loads((pathlib.Path(__file__).resolve().parent.parent / "examples" / "needle_gap.json").read_text())
+    obstacles = [tuple(o) for o in data["obstacles"]]
+    return data["robot_radius"], data["Xmax"], data["Ymax"], obstacles, tuple(data["qI"][:2]), tuple(data["qG"][:2])
+
+
+@pytest.mark.parametrize("tolerance", [1e-3, 1e-5])
+def test_needle_gap_has_few_vertices(tolerance):
+    """Tiny chords only near the gap point: at 1e-3 the path turns about 3 rad in all
+    (~40 chords of sqrt(6e-3) rad) plus ~20 halvings at the gap; it had 1040 vertices when
+    the gap set the chord angle along the whole arc. The bound scales as 1 / sqrt(tolerance)."""
+    r, X, Y, obstacles, start, goal = _needle_gap_world()
+    G, p, result = _solve(r, X, Y, obstacles, start, goal, length_tolerance=tolerance)
+    _assert_good(r, X, Y, obstacles, start, goal, p, result, tolerance)
+    assert len(p) < 100 * math.sqrt(1e-3 / tolerance)
+
+
+def test_a_tolerance_needing_too_many_chords_stops():
+    """A length tolerance of 1e-14 would need millions of chords: refused, not a hang."""
+    G, p, result = _solve(0.5, 10.0, 10.0, [(5.0, 5.0, 2.0)], (1.0, 5.0), (9.0, 5.0), length_tolerance=1e-14)
+    assert p == [] and not result.solved
+    assert "chords" in result.reason and result.optimal_length is None
+
+
+def test_gap_wall_has_few_vertices():
+    r, X, Y, obstacles, start, goal = _wall_with_gap(1e-6)
+    G, p, result = _solve(r, X, Y, obstacles, start, goal)
+    _assert_good(r, X, Y, obstacles, start, goal, p, result)
+    assert len(p) < 100
