@@ -37,11 +37,15 @@ class DiskWorld:
         return (self.robot_radius, self.xmax, self.ymax, self.obstacles, self.qI, self.qG)
 
 
-def _free_point(rng, r, X, Y, obstacles, clearance, snap=None):
+def _free_point(rng, r, X, Y, obstacles, clearance, snap=None, on_wall=False):
     for _ in range(20_000):
         q = (float(rng.uniform(r, X - r)), float(rng.uniform(r, Y - r)))
         if snap is not None:
             q = (min(max(round(q[0] / snap) * snap, r), X - r), min(max(round(q[1] / snap) * snap, r), Y - r))
+        if on_wall:
+            # On a wall of the C-space box (X - r, Y - r exact: dyadic worlds only).
+            wall = int(rng.integers(4))
+            q = [(r, q[1]), (X - r, q[1]), (q[0], r), (q[0], Y - r)][wall]
         ok = all(math.hypot(q[0] - x, q[1] - y) > r + ro + clearance for x, y, ro in obstacles)
         if ok and exact_point_free(q, r, X, Y, obstacles):
             return q
@@ -128,11 +132,12 @@ def chain_world(seed: int, n_clutter: int = 0, radius_kind: str = "normal") -> D
     return DiskWorld(f"chain(seed={seed}, {kind}, n_clutter={n_clutter}, {radius_kind})", r, X, Y, obstacles, qI, qG)
 
 
-def dyadic_world(seed: int, n_obstacles: int, robot_zero: bool = False) -> DiskWorld | None:
+def dyadic_world(seed: int, n_obstacles: int, robot_zero: bool = False, wall_points: bool = False) -> DiskWorld | None:
     """A world on a grid of 1/64 (all sums exact in floats) where about half the obstacles are
     built exactly tangent to an earlier one (offsets (5, 0) / (3, 4) / (0, 5) times a unit
     that makes |c_i - c_j| = R_i + R_j exactly) or exactly touching a wall, and some are
-    coincident with an earlier one. Box 2 x 1 or 1 x 1, r = 0 or 1/64."""
+    coincident with an earlier one. Box 2 x 1 or 1 x 1, r = 0 or 1/64. ``wall_points``: qI
+    and qG on walls of the C-space box, where disks touching a wall from outside touch them."""
     rng = np.random.default_rng(seed)
     unit = 1.0 / 64.0
     X, Y = (2.0, 1.0) if rng.random() < 0.5 else (1.0, 1.0)
@@ -165,8 +170,9 @@ def dyadic_world(seed: int, n_obstacles: int, robot_zero: bool = False) -> DiskW
             x = int(rng.integers(-6, int(X * 64) + 7)) * unit
             y = int(rng.integers(-6, int(Y * 64) + 7)) * unit
             obstacles.append((x, y, int(rng.integers(4, 16)) * unit))
-    qI = _free_point(rng, r, X, Y, obstacles, 1e-6, snap=unit / 4)
-    qG = _free_point(rng, r, X, Y, obstacles, 1e-6, snap=unit / 4)
+    qI = _free_point(rng, r, X, Y, obstacles, 1e-6, snap=unit / 4, on_wall=wall_points)
+    qG = _free_point(rng, r, X, Y, obstacles, 1e-6, snap=unit / 4, on_wall=wall_points)
     if qI is None or qG is None:
         return None
-    return DiskWorld(f"dyadic(seed={seed}, n={n_obstacles}, r={r})", r, X, Y, obstacles, qI, qG)
+    name = f"dyadic(seed={seed}, n={n_obstacles}, r={r}{', on walls' if wall_points else ''})"
+    return DiskWorld(name, r, X, Y, obstacles, qI, qG)

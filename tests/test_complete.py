@@ -19,7 +19,7 @@ from hypothesis import strategies as st
 from complete_worlds import DiskWorld, chain_world, dyadic_world, random_world
 from exact_checker import path_type_problems, path_violations
 from midterm import CircularMobileRobotPathPlanning, find_barrier
-from oracles import brute_force_shortest_length, certificate_problems, flood_fill_decision
+from oracles import brute_force_shortest_length, certificate_problems, exact_segment_free, flood_fill_decision
 from worlds import RADIUS_KINDS, ring_world, straight_line_world, wall_world
 
 seeds = st.integers(0, 2**32 - 1)
@@ -87,9 +87,9 @@ def test_find_barrier_decides_chains_with_thin_gaps_and_overlaps(seed, n_clutter
 
 
 @settings(deadline=None, max_examples=60)
-@given(seed=seeds, n=st.sampled_from([3, 6, 10, 15]), robot_zero=st.booleans())
-def test_find_barrier_decides_worlds_with_exact_tangencies(seed, n, robot_zero):
-    world = dyadic_world(seed, n, robot_zero)
+@given(seed=seeds, n=st.sampled_from([3, 6, 10, 15]), robot_zero=st.booleans(), wall_points=st.booleans())
+def test_find_barrier_decides_worlds_with_exact_tangencies(seed, n, robot_zero, wall_points):
+    world = dyadic_world(seed, n, robot_zero, wall_points)
     if world is not None:
         _check_decision(world)
 
@@ -228,10 +228,11 @@ def test_shortest_is_optimal_on_random_worlds(seed, n, kind, density):
         _check_shortest(world)
 
 
-@settings(deadline=None, max_examples=30)
-@given(seed=seeds, n=st.sampled_from([3, 6, 10]), robot_zero=st.booleans())
-def test_shortest_is_optimal_among_exact_tangencies(seed, n, robot_zero):
-    world = dyadic_world(seed, n, robot_zero)
+@settings(deadline=None, max_examples=40)
+@given(seed=seeds, n=st.sampled_from([3, 6, 10]), robot_zero=st.booleans(), wall_points=st.booleans())
+def test_shortest_is_optimal_among_exact_tangencies(seed, n, robot_zero, wall_points):
+    # wall_points: qI and qG on walls, where disks touching a wall from outside touch them.
+    world = dyadic_world(seed, n, robot_zero, wall_points)
     if world is not None:
         _check_shortest(world)
 
@@ -283,19 +284,64 @@ def test_touching_pair_closes_the_gap_for_every_radius():
         assert length == math.inf and cert is not None
 
 
+_CHILD_PLAN = """
+import json, resource, sys
+limit = int(sys.argv[1]) * 2**20
+resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
+sys.path[:0] = sys.argv[2:4]
+from midterm import CircularMobileRobotPathPlanning
+w = json.loads(sys.stdin.read())
+planner = CircularMobileRobotPathPlanning(w["r"], w["X"], w["Y"], w["obstacles"], **w["options"])
+try:
+    G, p = planner.plan(w["qI"], w["qG"])
+except MemoryError:
+    print(json.dumps({"error": "MemoryError"}))
+else:
+    res = planner.last_result
+    print(json.dumps({"p": p, "reason": res.reason, "optimal_length": res.optimal_length, "certificate": None if res.certificate is None else list(res.certificate.chain)}))
+"""
+
+
+def _plan_with_memory_cap(world: DiskWorld, algorithm: str, megabytes: int = 2000, **options) -> dict:
+    """plan() in a child process whose address space is capped, so that a planner that grows
+    without bound fails this test with MemoryError instead of exhausting the shared machine.
+    Floats cross as JSON (repr round-trips them exactly)."""
+    import json
+    import os
+    import subprocess
+    import sys
+
+    tests = os.path.dirname(os.path.abspath(__file__))
+    spec = dict(r=world.robot_radius, X=world.xmax, Y=world.ymax, obstacles=world.obstacles, qI=world.qI, qG=world.qG,
+                options=dict(seed=1, algorithm=algorithm, max_iterations=SOLVE_ITERATIONS, time_limit=None, **options))
+    done = subprocess.run([sys.executable, "-c", _CHILD_PLAN, str(megabytes), os.path.dirname(tests), tests],
+                          input=json.dumps(spec), capture_output=True, text=True, check=False)
+    assert done.returncode == 0, done.stderr[-2000:]
+    out = json.loads(done.stdout.strip().splitlines()[-1])
+    if "p" in out:
+        out["p"] = [tuple(q) for q in out["p"]]
+    return out
+
+
 def test_pair_one_ulp_apart_leaves_a_path():
     # The same pair with the right disk one ulp (1.1e-16) further right: a path exists and
     # the infimum is the straight distance 0.8.
     pair = [(0.25, 0.5, 0.25), (math.nextafter(0.75, 1.0), 0.5, 0.25)]
     world = DiskWorld("pair one ulp apart, r = 0", 0.0, 1.0, 1.0, pair, (0.5, 0.1), (0.5, 0.9))
     assert find_barrier(*world.args()) is None
-    planner = _planner(world, "shortest")
-    _, p = planner.plan(world.qI, world.qG)
-    assert planner.last_result.certificate is None and not planner.last_result.reason.startswith("no path exists")
-    assert planner.last_result.optimal_length == pytest.approx(0.8, rel=1e-9)
-    # A float path through the gap exists, e.g. [qI, (0.5 + 2**-53, 0.5 + 2**-20), qG]:
-    assert path_violations([world.qI, (0.5 + 2**-53, 0.5 + 2**-20), world.qG], *world.args()) == []
-    assert p and path_violations(p, *world.args()) == [] and _length(p) <= 1.001 * 0.8, p
+    # A polyline with float vertices through the gap is free in exact arithmetic, e.g.
+    # [qI, (0.5 + 2**-53, 0.5 + 2**-20), qG]. Its clearance (~1e-22) is below what
+    # exact_checker's float distances resolve, so here segments are checked in rationals.
+    witness = [world.qI, (0.5 + 2**-53, 0.5 + 2**-20), world.qG]
+    assert all(exact_segment_free(a, b, *world.args()[:4]) for a, b in zip(witness, witness[1:]))
+    out = _plan_with_memory_cap(world, "shortest")
+    assert "error" not in out, (world.describe(), out)
+    assert out["certificate"] is None and not out["reason"].startswith("no path exists"), out["reason"]
+    assert out["optimal_length"] == pytest.approx(0.8, rel=1e-9)
+    p = out["p"]
+    assert p and p[0] == world.qI and p[-1] == world.qG, (out["reason"], p)
+    assert all(exact_segment_free(a, b, *world.args()[:4]) for a, b in zip(p, p[1:])), p
+    assert _length(p) <= 1.001 * 0.8, p
 
 
 def test_disks_touching_walls_exactly():
@@ -308,11 +354,33 @@ def test_disks_touching_walls_exactly():
     lifted = [(1.0, math.nextafter(0.375, 1.0), 0.125), (1.0, 0.875 + 2**-52, 0.125)]
     world = DiskWorld("column an ulp off the bottom wall", r, X, Y, lifted, (0.5, 0.6), (1.5, 0.6))
     assert find_barrier(*world.args()) is None
-    # Touching the wall from outside the box blocks nothing along it.
-    outside = [(-0.25, 0.5, 0.25)]  # C-space disk's rightmost point x = r
-    world = DiskWorld("disk touching the left wall from outside", r, 1.0, 1.0, outside, (r, 0.25), (r, 0.75))
+
+
+@pytest.mark.parametrize("wall", ["left", "right", "bottom", "top"])
+def test_a_disk_touching_a_wall_from_outside_leaves_the_wall_free(wall):
+    # The C-space disk (R = 3/8) is centred outside the box and touches the wall line at its
+    # midpoint; qI and qG lie on that wall on either side. Free paths run just inside the
+    # wall, so the infimum is the straight distance 0.5, though that segment touches the disk.
+    r = 0.125
+    q1, q2, disk = {
+        "left": ((r, 0.25), (r, 0.75), (-0.25, 0.5, 0.25)),
+        "right": ((1 - r, 0.25), (1 - r, 0.75), (1.25, 0.5, 0.25)),
+        "bottom": ((0.25, r), (0.75, r), (0.5, -0.25, 0.25)),
+        "top": ((0.25, 1 - r), (0.75, 1 - r), (0.5, 1.25, 0.25)),
+    }[wall]
+    world = DiskWorld(f"disk touching the {wall} wall from outside", r, 1.0, 1.0, [disk], q1, q2)
     assert find_barrier(*world.args()) is None
+    assert brute_force_shortest_length(*world.args()) == pytest.approx(0.5, rel=1e-12)
     _check_shortest(world, expected=0.5)
+
+
+@pytest.mark.parametrize("seed, n, robot_zero", [(25, 6, True), (423, 15, False), (504, 3, True), (518, 10, False)])
+def test_shortest_along_walls_touched_from_outside(seed, n, robot_zero):
+    # Worlds a soak run found (tests/complete_worlds.dyadic_world with qI, qG on walls): a disk
+    # centred outside the box touches the wall between qI and qG.
+    world = dyadic_world(seed, n, robot_zero, wall_points=True)
+    _check_decision(world)
+    _check_shortest(world)
 
 
 @pytest.mark.parametrize("gap", [1e-6, 1e-4])
