@@ -284,6 +284,8 @@ def _free_polyline(graph, nodes, sweeps, optimum, clearance, tolerance, checker,
         if points is None:
             delta *= 0.25
             continue
+        if len(graph.disks["wall_contacts"]):
+            points, owner = _bend_at_wall_contacts(points, owner, graph.disks["wall_contacts"], delta, tolerance)
         arr = np.array(points)
         bad_vertices, bad_segments = checker.failures(arr)
         length = float(np.hypot(*(arr[1:] - arr[:-1]).T).sum())
@@ -349,3 +351,36 @@ def _build(graph, elements, delta, theta, start, goal):
             if m:
                 owner.append([k])
     return points, owner
+
+
+def _bend_at_wall_contacts(points, owner, contacts, delta, tolerance):
+    """Bend every segment that runs along a wall through a point P where a disk touches the
+    wall from outside (``contacts`` rows (px, py, nx, ny), from :func:`tangent_graph.prepare_disks`;
+    the graph leaves those disks out): a vertex at P + offset * (nx, ny), the inward normal.
+
+    That disk lies beyond the wall line and meets it only at P; the two new segments meet
+    the wall line only at their old ends (not P), so they miss the disk whatever the offset.
+    The offset is delta, at most tolerance / 2 times the distance from P to the nearer end
+    (the detour, about offset^2 / (2 distance) per side, stays far below the tolerance);
+    whether the bend clears the other disks the exact check of the polyline decides.
+    Returns (points, owner) with the new vertices (owned as the segment they split).
+    """
+    out, out_owner = [points[0]], []
+    for s in range(len(points) - 1):
+        a, b = points[s], points[s + 1]
+        bends = []
+        for px, py, nx, ny in contacts.tolist():
+            # along = the coordinate along the wall; across must equal the wall's on both ends
+            if nx:
+                on_wall, along, lo, hi = a[0] == px == b[0], py, a[1], b[1]
+            else:
+                on_wall, along, lo, hi = a[1] == py == b[1], px, a[0], b[0]
+            if on_wall and min(lo, hi) < along < max(lo, hi):
+                offset = min(delta, 0.5 * tolerance * min(abs(along - lo), abs(hi - along)))
+                bends.append((abs(along - lo), (px + offset * nx, py + offset * ny)))
+        for _, vertex in sorted(bends):
+            out.append(vertex)
+            out_owner.append(owner[s])
+        out.append(b)
+        out_owner.append(owner[s])
+    return out, out_owner

@@ -68,11 +68,15 @@ DENSE_PAIRS = 0
 def prepare_disks(obstacles: np.ndarray, r: float, xmax: float, ymax: float) -> dict[str, Any]:
     """The C-space disks that matter, and which of them touch or overlap.
 
-    Drops disks that cannot reach B, coincident copies and disks contained in others (they
-    do not change the union). Returns a dict with arrays ``cx, cy, R, ro`` (kept disks),
-    ``source`` (their rows in ``obstacles``), the CSR overlap lists ``nb_start, nb_item``
-    (pairs with |c_i - c_j| <= R_i + R_j, decided exactly) and ``walls`` ((n, 4) bool: the
-    disk reaches the left, right, bottom, top wall, exactly), plus ``dropped`` (a count).
+    Drops disks that cannot reach B, disks that touch a wall exactly from outside (they meet
+    B in one boundary point only, so they do not change the infimum), coincident copies and
+    disks contained in others (they do not change the union). Returns a dict with arrays
+    ``cx, cy, R, ro`` (kept disks), ``source`` (their rows in ``obstacles``), the CSR overlap
+    lists ``nb_start, nb_item`` (pairs with |c_i - c_j| <= R_i + R_j, decided exactly) and
+    ``walls`` ((n, 4) bool: the disk reaches the left, right, bottom, top wall, exactly),
+    plus ``dropped`` (a count of the contained ones) and ``wall_contacts`` ((m, 4) floats
+    (px, py, nx, ny): the point P where a dropped disk touches a wall, on the wall line of
+    B's float bounds, and the wall's inward unit normal).
     """
     obstacles = np.asarray(obstacles, dtype=float).reshape(-1, 3)
     xmin, xmax_b, ymin, ymax_b = r, xmax - r, r, ymax - r
@@ -81,6 +85,8 @@ def prepare_disks(obstacles: np.ndarray, r: float, xmax: float, ymax: float) -> 
     gx = np.maximum(np.maximum(xmin - cx, cx - xmax_b), 0.0)
     gy = np.maximum(np.maximum(ymin - cy, cy - ymax_b), 0.0)
     keep = gx * gx + gy * gy <= R * R * (1.0 + 1e-12)
+    touching, wall_contacts = _outside_wall_contacts(cx, cy, ro, r, xmax, ymax, np.flatnonzero(keep))
+    keep[touching] = False
     source = np.flatnonzero(keep)
     cx, cy, ro, R = cx[keep], cy[keep], ro[keep], R[keep]
     a, b = _overlap_pairs(cx, cy, ro, R, r)
@@ -124,7 +130,38 @@ def prepare_disks(obstacles: np.ndarray, r: float, xmax: float, ymax: float) -> 
         ),
         axis=1,
     ).reshape(n, 4)
-    return dict(cx=cx, cy=cy, R=R, ro=ro, source=source, nb_start=nb_start, nb_item=nb_item, walls=walls, dropped=dropped)
+    return dict(cx=cx, cy=cy, R=R, ro=ro, source=source, nb_start=nb_start, nb_item=nb_item, walls=walls, dropped=dropped, wall_contacts=wall_contacts)
+
+
+def _outside_wall_contacts(cx, cy, ro, r, xmax, ymax, rows: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Of the disks ``rows``, those centred beyond a wall line of B = [r, xmax - r] x
+    [r, ymax - r] that touch it exactly, at a point P of B (decided exactly: for the left
+    wall c_x + R = r, i.e. x_o + r_o = 0, and r <= c_y <= ymax - r).
+
+    Such a disk meets B only at P: paths just inside the wall pass it, so the infimum does
+    not see it, but a segment along the wall through P touches it. Returns (indices into
+    cx, (m, 4) rows (px, py, nx, ny): P and the wall's inward unit normal); P's coordinate
+    across the wall is the wall's float bound (xmax - r may round, as in B's bounds).
+    """
+    if rows.size == 0:
+        return rows, np.empty((0, 4))
+    x, y, o = cx[rows], cy[rows], ro[rows]
+    m = len(rows)
+    rr, X, Y = np.full(m, r), np.full(m, xmax), np.full(m, ymax)
+    # within the wall's extent: r <= c <= max - r (the lower bound r is exact in floats)
+    in_y = (y >= r) & (exact_sum_sign(np.stack((y, rr, -Y), 1)) <= 0)
+    in_x = (x >= r) & (exact_sum_sign(np.stack((x, rr, -X), 1)) <= 0)
+    found, contacts = [], []
+    for touch, extent, px, py, nx, ny in (
+        (exact_sum_sign(np.stack((x, o, rr, -rr), 1)) == 0, in_y, np.full(m, r), y, 1.0, 0.0),  # c_x + R = r
+        (exact_sum_sign(np.stack((x, -o, -rr, rr, -X), 1)) == 0, in_y, np.full(m, xmax - r), y, -1.0, 0.0),  # c_x - R = X - r
+        (exact_sum_sign(np.stack((y, o, rr, -rr), 1)) == 0, in_x, x, np.full(m, r), 0.0, 1.0),
+        (exact_sum_sign(np.stack((y, -o, -rr, rr, -Y), 1)) == 0, in_x, x, np.full(m, ymax - r), 0.0, -1.0),
+    ):
+        k = np.flatnonzero(touch & extent)
+        found.append(rows[k])
+        contacts.append(np.stack((px[k], py[k], np.full(k.size, nx), np.full(k.size, ny)), 1))
+    return np.concatenate(found), np.concatenate(contacts).reshape(-1, 4)
 
 
 def _overlap_pairs(cx, cy, ro, R, r) -> tuple[np.ndarray, np.ndarray]:
