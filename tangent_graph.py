@@ -68,15 +68,16 @@ DENSE_PAIRS = 0
 def prepare_disks(obstacles: np.ndarray, r: float, xmax: float, ymax: float) -> dict[str, Any]:
     """The C-space disks that matter, and which of them touch or overlap.
 
-    Drops disks that cannot reach B, disks that touch a wall exactly from outside (they meet
-    B in one boundary point only, so they do not change the infimum), coincident copies and
+    Drops disks that cannot reach B, disks centred beyond a wall that touch it (or miss B)
+    exactly (they meet B in one boundary point at most, so they do not change the infimum;
+    the float test above keeps some of them), coincident copies and
     disks contained in others (they do not change the union). Returns a dict with arrays
     ``cx, cy, R, ro`` (kept disks), ``source`` (their rows in ``obstacles``), the CSR overlap
     lists ``nb_start, nb_item`` (pairs with |c_i - c_j| <= R_i + R_j, decided exactly) and
     ``walls`` ((n, 4) bool: the disk reaches the left, right, bottom, top wall, exactly),
     plus ``dropped`` (a count of the contained ones) and ``wall_contacts`` ((m, 4) floats
-    (px, py, nx, ny): the point P where a dropped disk touches a wall, on the wall line of
-    B's float bounds, and the wall's inward unit normal).
+    (px, py, nx, ny): the point P of the wall nearest a wall-dropped disk, on the wall line
+    of B's float bounds, and the wall's inward unit normal).
     """
     obstacles = np.asarray(obstacles, dtype=float).reshape(-1, 3)
     xmin, xmax_b, ymin, ymax_b = r, xmax - r, r, ymax - r
@@ -85,7 +86,10 @@ def prepare_disks(obstacles: np.ndarray, r: float, xmax: float, ymax: float) -> 
     gx = np.maximum(np.maximum(xmin - cx, cx - xmax_b), 0.0)
     gy = np.maximum(np.maximum(ymin - cy, cy - ymax_b), 0.0)
     keep = gx * gx + gy * gy <= R * R * (1.0 + 1e-12)
-    touching, wall_contacts = _outside_wall_contacts(cx, cy, ro, r, xmax, ymax, np.flatnonzero(keep))
+    # Only disks whose float gap to B is within rounding of R can touch B from outside (gap
+    # = R exactly); the slack is far above the few ulps of scale the gap's roundings lose.
+    slack = 1e-12 * (np.abs(cx) + np.abs(cy) + abs(xmax) + abs(ymax))
+    touching, wall_contacts = _outside_wall_contacts(cx, cy, ro, r, xmax, ymax, np.flatnonzero(keep & (gx + gy >= R - slack)))
     keep[touching] = False
     source = np.flatnonzero(keep)
     cx, cy, ro, R = cx[keep], cy[keep], ro[keep], R[keep]
@@ -135,13 +139,15 @@ def prepare_disks(obstacles: np.ndarray, r: float, xmax: float, ymax: float) -> 
 
 def _outside_wall_contacts(cx, cy, ro, r, xmax, ymax, rows: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Of the disks ``rows``, those centred beyond a wall line of B = [r, xmax - r] x
-    [r, ymax - r] that touch it exactly, at a point P of B (decided exactly: for the left
-    wall c_x + R = r, i.e. x_o + r_o = 0, and r <= c_y <= ymax - r).
+    [r, ymax - r], level with the wall (r <= c_y <= ymax - r for the left one), that reach
+    no farther than the wall line (decided exactly: for the left wall c_x + R <= r, i.e.
+    x_o + r_o <= 0; equality: it touches the wall at P = (r, c_y)).
 
-    Such a disk meets B only at P: paths just inside the wall pass it, so the infimum does
-    not see it, but a segment along the wall through P touches it. Returns (indices into
-    cx, (m, 4) rows (px, py, nx, ny): P and the wall's inward unit normal); P's coordinate
-    across the wall is the wall's float bound (xmax - r may round, as in B's bounds).
+    Such a disk meets B at P at most: paths just inside the wall pass it, so the infimum
+    does not see it, but a segment along the wall through P touches it (or, an ulp away,
+    fails the float tests). Returns (indices into cx, (m, 4) rows (px, py, nx, ny): P and
+    the wall's inward unit normal); P's coordinate across the wall is the wall's float
+    bound (xmax - r may round, as in B's bounds).
     """
     if rows.size == 0:
         return rows, np.empty((0, 4))
@@ -153,10 +159,10 @@ def _outside_wall_contacts(cx, cy, ro, r, xmax, ymax, rows: np.ndarray) -> tuple
     in_x = (x >= r) & (exact_sum_sign(np.stack((x, rr, -X), 1)) <= 0)
     found, contacts = [], []
     for touch, extent, px, py, nx, ny in (
-        (exact_sum_sign(np.stack((x, o, rr, -rr), 1)) == 0, in_y, np.full(m, r), y, 1.0, 0.0),  # c_x + R = r
-        (exact_sum_sign(np.stack((x, -o, -rr, rr, -X), 1)) == 0, in_y, np.full(m, xmax - r), y, -1.0, 0.0),  # c_x - R = X - r
-        (exact_sum_sign(np.stack((y, o, rr, -rr), 1)) == 0, in_x, x, np.full(m, r), 0.0, 1.0),
-        (exact_sum_sign(np.stack((y, -o, -rr, rr, -Y), 1)) == 0, in_x, x, np.full(m, ymax - r), 0.0, -1.0),
+        (exact_sum_sign(np.stack((x, o, rr, -rr), 1)) <= 0, in_y, np.full(m, r), y, 1.0, 0.0),  # c_x + R <= r
+        (exact_sum_sign(np.stack((x, -o, -rr, rr, -X), 1)) >= 0, in_y, np.full(m, xmax - r), y, -1.0, 0.0),  # c_x - R >= X - r
+        (exact_sum_sign(np.stack((y, o, rr, -rr), 1)) <= 0, in_x, x, np.full(m, r), 0.0, 1.0),
+        (exact_sum_sign(np.stack((y, -o, -rr, rr, -Y), 1)) >= 0, in_x, x, np.full(m, ymax - r), 0.0, -1.0),
     ):
         k = np.flatnonzero(touch & extent)
         found.append(rows[k])

@@ -136,6 +136,37 @@ def test_obstacle_partly_outside_the_box_and_start_and_goal_on_the_wall():
     _assert_good(r, 10.0, 10.0, obstacles, start, goal, p, result)
 
 
+def test_a_disk_touching_a_wall_from_outside_or_inside():
+    # C-space disks of radius 1/4 touching the left wall x = r = 1/8 at P = (1/8, 1/2); qI, qG
+    # on that wall on either side of P.
+    r, start, goal = 0.125, (0.125, 0.25), (0.125, 0.75)
+    # From outside (centre (-1/8, 1/2)): it meets B only at P, the optimum runs along the wall
+    # (the graph leaves the disk out) and the polyline bends inward at P.
+    outside = [(-0.125, 0.5, 0.125)]
+    G, p, result = _solve(r, 1.0, 1.0, outside, start, goal)
+    assert result.optimal_length == 0.5 and G.disks["wall_contacts"].tolist() == [[0.125, 0.5, 1.0, 0.0]]
+    _assert_good(r, 1.0, 1.0, outside, start, goal, p, result)
+    # The same with a second disk 1e-7 inside the wall at P and a large clearance: the bend
+    # shrinks until it fits the gap.
+    gap = [outside[0], (0.125 + 1e-7 + 0.1875, 0.5, 0.0625)]
+    G, p, result = _solve(r, 1.0, 1.0, gap, start, goal, clearance=0.01)
+    assert result.optimal_length == 0.5
+    _assert_good(r, 1.0, 1.0, gap, start, goal, p, result)
+    # An ulp farther out it misses B, and the wall segment misses it by less than the float
+    # tests can tell: left out and bent around all the same.
+    farther = [(math.nextafter(-0.125, -1.0), 0.5, 0.125)]
+    G, p, result = _solve(r, 1.0, 1.0, farther, start, goal)
+    assert result.optimal_length == 0.5 and len(G.disks["wall_contacts"]) == 1
+    _assert_good(r, 1.0, 1.0, farther, start, goal, p, result)
+    # From inside (centre (3/8, 1/2)): P is a zero-width gap between disk and wall, it blocks.
+    # The tangents from qI and qG meet at P; around the far side: two tangents of length 1/4
+    # and a half circle.
+    inside = [(0.375, 0.5, 0.125)]
+    G, p, result = _solve(r, 1.0, 1.0, inside, start, goal)
+    assert result.optimal_length == pytest.approx(0.5 + 0.25 * math.pi, rel=1e-12)
+    _assert_good(r, 1.0, 1.0, inside, start, goal, p, result)
+
+
 def test_same_start_and_goal_is_one_point():
     G, p, result = _solve(0.5, 10.0, 10.0, [(5.0, 5.0, 1.0)], (2.0, 2.0), (2.0, 2.0))
     assert p == [(2.0, 2.0)]
