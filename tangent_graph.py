@@ -25,12 +25,13 @@ families (turning either way), each indexed by the angle alpha of the tangent po
 k hides an interval of alpha (its rays hit D_k within distance F_k = |c_i - c_k| + R_k of
 c_i); a candidate whose target lies farther than F_k (at least N_j = |c_i - c_j| - R_j) in a
 hidden direction is dropped without a segment test. Disks are taken in order of F, in stages
-of growing size (8, 16, 32, ...); a candidate is checked against the union of the last stage
+of growing size (24, 72, 216, ...); a candidate is checked against the union of the last stage
 wholly nearer than it, and once a stage's union (plus the walls' and circle i's own blocked
 intervals) covers both families, every farther disk is hidden and the stages stop. The
 remaining candidates are tested in one vectorised call (in large worlds through the grid of
-:class:`obstacle.DiskObstacleSet`). Worlds of at most :data:`SMALL_WORLD` disks skip the
-hiding: there one dense test of every candidate is cheaper.
+:class:`obstacle.DiskObstacleSet`); the unions are :mod:`angle_intervals`'. Worlds of at most
+:data:`SMALL_WORLD` disks skip the hiding: there one dense pass over all pairs
+(:mod:`small_world_tangents`) builds everything when the start is expanded.
 """
 
 from __future__ import annotations
@@ -40,23 +41,16 @@ from typing import Any
 
 import numpy as np
 
+from angle_intervals import HIDE_MARGIN, PINCH_ANGLE, TWO_PI, in_intervals, mod2pi, staged_hidden, staged_unions
 from geometry import exact_sum_sign, within_reach
 from index_arrays import expand_ranges
 from obstacle import DiskObstacleSet
+from small_world_tangents import DENSE_LIMIT, small_world_tables
 
 __all__ = ["TangentGraph", "prepare_disks", "GRAZE", "PINCH_ANGLE"]
 
-TWO_PI = 2.0 * math.pi
 #: a segment counts as free when |c_k - segment|^2 > R_k^2 (1 + GRAZE) for every other disk
 GRAZE = 1e-12
-#: blocked intervals are at least this half-width (radians): touching disks block arcs
-PINCH_ANGLE = 1e-9
-#: hidden intervals are shrunk by this much (radians) on each side before use (rounding)
-HIDE_MARGIN = 1e-9
-#: first number of disks taken as hiders when a circle is opened, and the growth factor
-FIRST_HIDERS, HIDER_GROWTH = 24, 3
-#: largest (rows x columns) of one dense test; bigger tests are split into row chunks
-DENSE_LIMIT = 1 << 19
 #: up to this many disks, opening a circle tests every candidate (no hiding) and the
 #: geometry of all pairs is computed once
 SMALL_WORLD = 64
@@ -150,115 +144,6 @@ def _overlap_pairs(cx, cy, ro, R, r) -> tuple[np.ndarray, np.ndarray]:
     rr = np.full(len(a), r)
     touching = within_reach(np.stack((cx[a], cy[a]), 1), np.stack((cx[b], cy[b]), 1), np.stack((ro[a], ro[b], rr, rr), 1))
     return a[touching], b[touching]
-
-
-_PAIRS: dict[int, tuple[np.ndarray, np.ndarray]] = {}
-
-
-def _pairs(m: int) -> tuple[np.ndarray, np.ndarray]:
-    """(I, J): all pairs 0 <= I < J < m, row by row (np.triu_indices(m, 1), cached)."""
-    if m not in _PAIRS:
-        _PAIRS[m] = np.triu_indices(m, 1)
-    return _PAIRS[m]
-
-
-def _mod2pi(x):
-    return np.mod(x, TWO_PI)
-
-
-def _in_intervals(angles: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
-    """(K,) bool: whether each angle lies in one of the closed intervals [lo, hi] (mod 2 pi)."""
-    if lo.size == 0 or angles.size == 0:
-        return np.zeros(angles.shape, dtype=bool)
-    return (_mod2pi(angles[:, None] - lo[None, :]) <= (hi - lo)[None, :]).any(axis=1)
-
-
-class _AngleUnion:
-    """Unions of closed angle intervals [lo, hi] (mod 2 pi), one per ray family, for
-    membership tests.
-
-    One sorted array for all families: family f's intervals are shifted by 4 pi f, each also
-    shifted down by 2 pi (for wrap-around), with the running maximum of their ends. An angle
-    a in [0, 2 pi) of family f is inside iff the last start <= a + 4 pi f has a running end
-    >= it (the families cannot mix: an interval narrower than 2 pi ends below the next one).
-    """
-
-    def __init__(self, families: list[tuple[np.ndarray, np.ndarray]] | None = None, flat: tuple[np.ndarray, np.ndarray, np.ndarray, int] | None = None):
-        """``families``: per family (lo, hi) arrays; or ``flat``: (lo, hi, family, count)."""
-        if flat is not None:
-            lo, hi, fam, self.count = flat
-        else:
-            self.count = len(families)
-            lo = np.concatenate([f[0] for f in families])
-            hi = np.concatenate([f[1] for f in families])
-            fam = np.repeat(np.arange(self.count), [len(f[0]) for f in families])
-        width = hi - lo
-        full_rows = width >= TWO_PI
-        self.full = np.zeros(self.count, dtype=bool)
-        if full_rows.any():
-            self.full[np.unique(fam[full_rows])] = True
-        ok = (width >= 0.0) & ~full_rows
-        l0 = _mod2pi(lo[ok]) + 2.0 * TWO_PI * fam[ok]
-        w = width[ok]
-        starts = np.concatenate((l0, l0 - TWO_PI))
-        ends = np.concatenate((l0 + w, l0 + w - TWO_PI))
-        order = np.argsort(starts)
-        self.starts = starts[order]
-        self.run = np.maximum.accumulate(ends[order]) if len(order) else ends
-        # Gaps of the union; family f is covered iff none meets [4 pi f, 4 pi f + 2 pi].
-        gap_lo = np.concatenate(([-np.inf], self.run))
-        gap_hi = np.concatenate((self.starts, [np.inf]))
-        real = gap_hi > gap_lo
-        gap_lo, gap_hi = gap_lo[real], gap_hi[real]
-        base = 2.0 * TWO_PI * np.arange(self.count)
-        open_gap = ((gap_lo[None, :] < (base + TWO_PI)[:, None]) & (gap_hi[None, :] > base[:, None])).any(axis=1)
-        self.covers = bool((self.full | ~open_gap).all())
-
-    def contains(self, angles: np.ndarray, family: np.ndarray) -> np.ndarray:
-        """(K,) bool for angles (K,) of the given families (K,) ints."""
-        if self.starts.size == 0:
-            return self.full[family]
-        a = _mod2pi(angles) + 2.0 * TWO_PI * family
-        k = np.searchsorted(self.starts, a, side="right") - 1
-        return ((k >= 0) & (self.run[np.maximum(k, 0)] >= a)) | self.full[family]
-
-
-def _staged_unions(order: np.ndarray, F: np.ndarray, count_all: int, intervals) -> tuple[list[float], list[_AngleUnion]]:
-    """Hidden sets of the disks nearest by far reach F, in stages of growing size.
-
-    Stage s takes the first FIRST_HIDERS * HIDER_GROWTH^s disks of ``order`` (F ascending);
-    D_s is the largest F among them; ``intervals(hiders, D)`` gives, per ray family, the
-    (lo, hi) arrays those disks (and the walls, at distance D) hide. Stops at the first
-    stage whose union covers every family, or when all ``count_all`` disks are in. Returns
-    (D per stage, union per stage): a target wholly beyond D_s (N > D_s) in a direction of
-    stage s's union is blocked, and when the last union covers, everything beyond its D is.
-    """
-    Ds: list[float] = []
-    unions: list[_AngleUnion] = []
-    count = min(FIRST_HIDERS, count_all)
-    while count_all > 0:
-        hiders = order[:count]
-        D = float(F[hiders[-1]])
-        union = _AngleUnion(intervals(hiders, D))
-        Ds.append(D)
-        unions.append(union)
-        if union.covers or count >= count_all:
-            break
-        count = min(count_all, count * HIDER_GROWTH)
-    return Ds, unions
-
-
-def _staged_hidden(angles: np.ndarray, near: np.ndarray, family: np.ndarray, Ds: list[float], unions: list[_AngleUnion]) -> np.ndarray:
-    """(K,) bool: candidate rays hidden by the last stage wholly nearer than their target."""
-    hidden = np.zeros(len(angles), dtype=bool)
-    if not Ds:
-        return hidden
-    stage = np.searchsorted(np.array(Ds), near, side="left") - 1
-    for s in range(len(Ds)):
-        rows = np.flatnonzero(stage == s)
-        if rows.size:
-            hidden[rows] = unions[s].contains(angles[rows], family[rows])
-    return hidden
 
 
 class TangentGraph:
@@ -444,7 +329,7 @@ class TangentGraph:
             hi = np.concatenate((beta[hiders] + half[hiders] - HIDE_MARGIN, wh))
             return [(lo, hi)]
 
-        Ds, unions = _staged_unions(order, F, self.n, intervals)
+        Ds, unions = staged_unions(order, F, self.n, intervals)
         D = Ds[-1] if Ds and unions[-1].covers else math.inf
         targets = np.flatnonzero(N <= D)
         if targets.size == 0:
@@ -457,7 +342,7 @@ class TangentGraph:
         tx = self.cx[j] + self.R[j] * np.cos(ang)
         ty = self.cy[j] + self.R[j] * np.sin(ang)
         ray = np.arctan2(ty - qy, tx - qx)
-        keep = ~_staged_hidden(ray, N[j], np.zeros(len(j), dtype=np.int64), Ds, unions)
+        keep = ~staged_hidden(ray, N[j], np.zeros(len(j), dtype=np.int64), Ds, unions)
         self._test_and_add_point_segments(qx, qy, tx[keep], ty[keep], j[keep], ang[keep])
 
     def _free_segments(self, ax, ay, bx, by, own_a, own_b) -> np.ndarray:
@@ -593,7 +478,7 @@ class TangentGraph:
                     out.append((np.concatenate((lo[hiders], wl, own_lo)), np.concatenate((hi[hiders], wh, own_hi))))
                 return out
 
-            Ds, unions = _staged_unions(order, F, others, intervals)
+            Ds, unions = staged_unions(order, F, others, intervals)
             D = Ds[-1] if Ds and unions[-1].covers else math.inf
         candidates = np.flatnonzero((N <= D) & ~self.opened)
         candidates = candidates[candidates != i]
@@ -614,9 +499,9 @@ class TangentGraph:
         outer_kind = np.concatenate((np.ones(2 * nc, dtype=bool), np.zeros(2 * ni + 2, dtype=bool)))
         target_near = np.concatenate((N[candidates], N[candidates], N[inner], N[inner], [gd, gd]))
         # hidden by the disks wholly nearer than the target (family 0: +, 1: -)
-        keep = ~_in_intervals(alpha, own_lo, own_hi)
+        keep = ~in_intervals(alpha, own_lo, own_hi)
         if Ds:
-            keep &= ~_staged_hidden(alpha, target_near, (family < 0).astype(np.int64), Ds, unions)
+            keep &= ~staged_hidden(alpha, target_near, (family < 0).astype(np.int64), Ds, unions)
         if gd <= Ri:
             keep[-2:] = False
         j, alpha, outer_kind = j[keep], alpha[keep], outer_kind[keep]
@@ -665,10 +550,10 @@ class TangentGraph:
         end = np.append(ang[1:], ang[0] + TWO_PI)
         if own_lo.size:
             width = own_hi - own_lo
-            lo = _mod2pi(own_lo)
+            lo = mod2pi(own_lo)
             # An arc (s, e) meets [lo, hi] iff s lies in it or it starts inside (s, e] (mod 2 pi).
-            s_in = _mod2pi(start[:, None] - lo[None, :]) <= width[None, :]
-            starts_inside = _mod2pi(lo[None, :] - start[:, None]) <= (end - start)[:, None]
+            s_in = mod2pi(start[:, None] - lo[None, :]) <= width[None, :]
+            starts_inside = mod2pi(lo[None, :] - start[:, None]) <= (end - start)[:, None]
             free = ~(s_in | starts_inside).any(axis=1)
         else:
             free = np.ones(len(start), dtype=bool)
@@ -681,192 +566,28 @@ class TangentGraph:
             self.arcs.append((i, float(start[k]), sweep))
 
     # ------------------------------------------------------- small worlds
-    def _all_blocked_intervals(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """(lo, hi, circle) of every circle's blocked intervals, as :meth:`blocked_intervals`."""
-        starts, items = self.disks["nb_start"], self.disks["nb_item"]
-        owner = np.repeat(np.arange(self.n), np.diff(starts))
-        Ro, Rk = self.R[owner], self.R[items]
-        dx, dy = self.cx[items] - self.cx[owner], self.cy[items] - self.cy[owner]
-        d = np.hypot(dx, dy)
-        cos_h = (Ro * Ro + d * d - Rk * Rk) / (2.0 * Ro * np.maximum(d, 1e-300))
-        centre = [np.arctan2(dy, dx)]
-        half = [np.arccos(np.clip(cos_h, -1.0, 1.0)) + np.where(cos_h <= -1.0, math.pi, 0.0)]
-        fam = [owner]
-        xmin, xmax, ymin, ymax = self.bounds
-        walls = self.disks["walls"]
-        for w, (dist, direction) in enumerate(((self.cx - xmin, math.pi), (xmax - self.cx, 0.0), (self.cy - ymin, -math.pi / 2), (ymax - self.cy, math.pi / 2))):
-            rows = np.flatnonzero(walls[:, w])
-            if rows.size:
-                c = dist[rows] / self.R[rows]
-                centre.append(np.full(rows.size, direction))
-                half.append(np.where(c <= -1.0, 2.0 * math.pi, np.arccos(np.clip(c, -1.0, 1.0))))
-                fam.append(rows)
-        centre_a, half_a = np.concatenate(centre), np.maximum(np.concatenate(half), PINCH_ANGLE)
-        return centre_a - half_a, centre_a + half_a, np.concatenate(fam)
-
     def _build_small_world(self) -> None:
-        """Worlds of at most SMALL_WORLD disks: every free segment and arc in one vectorised pass.
-
-        Start and goal join the circles as radius-0 circles n and n + 1; each pair i < j has
-        up to 4 candidate tangents (outer +-, inner +- when the disks are apart). A candidate is
-        kept when both ends are in B and on no blocked interval or contact point of their
-        circles, and it is free (exact float test as :meth:`_free_segments`, run only against
-        the disks whose capsule around the centre segment c_i c_j - radius R_k + max(R_i, R_j)
-        - contains c_k: every tangent of the pair lies in the hull of D_i and D_j). Tangent
-        points become nodes 2, 3, ... in order of (circle, angle); opening a circle then only
-        writes its nodes' adjacency lists from the tables made here.
-        """
-        n = self.n
-        (sx, gx), (sy, gy) = self.x[:2], self.y[:2]
-        cx, cy, R = np.append(self.cx, (sx, gx)), np.append(self.cy, (sy, gy)), np.append(self.R, (0.0, 0.0))
-        I, J = _pairs(n + 2)
-        P = len(I)
-        dx, dy = cx[J] - cx[I], cy[J] - cy[I]
-        d = np.hypot(dx, dy)
-        safe = np.maximum(d, 1e-300)
-        beta = np.arctan2(dy, dx)
-        Ri, Rj = R[I], R[J]
-        a_out = np.arccos(np.clip((Ri - Rj) / safe, -1.0, 1.0))
-        a_in = np.arccos(np.clip((Ri + Rj) / safe, -1.0, 1.0))
-        # Blocked intervals of every circle (for the arcs, and circles with no free point).
-        # A tangent point on a blocked interval lies in another disk (the segment test refuses
-        # it), outside B (the box test) or at a contact point (tested here). Where many disks
-        # overlap, testing the points against the blocked intervals first is cheaper: it drops
-        # most candidates before the segment test.
-        blo, bhi, bfam = self._all_blocked_intervals()
-        full = np.zeros(n, dtype=bool)
-        full[bfam[bhi - blo >= TWO_PI]] = True
-        point_union = None
-        if n and (self._pinch or len(self.disks["nb_item"]) >= n):
-            pc = [(c, a) for c, angles in self._pinch.items() for a in angles]
-            pa = np.array([a for _, a in pc], dtype=float)
-            plo, phi, pfam = pa - 2.0 * PINCH_ANGLE, pa + 2.0 * PINCH_ANGLE, np.array([c for c, _ in pc], dtype=np.int64)
-            if len(self.disks["nb_item"]) >= n:
-                plo, phi, pfam = np.concatenate((plo, blo)), np.concatenate((phi, bhi)), np.concatenate((pfam, bfam))
-            point_union = _AngleUnion(flat=(plo, phi, pfam, n))
-        # valid candidates (flat index 4 p + t)
-        overlap = np.zeros((n + 2, n + 2), dtype=bool)
-        starts = self.disks["nb_start"]
-        overlap[np.repeat(np.arange(n), np.diff(starts)), self.disks["nb_item"]] = True
-        dead = np.append(full, (False, False))
-        pair_ok = ~(dead[I] | dead[J]) & (d > 0.0)
-        valid = np.empty((P, 4), dtype=bool)
-        valid[:, 0] = pair_ok
-        valid[:, 1] = pair_ok & (I < n)  # start-goal: one segment
-        valid[:, 2] = pair_ok & (J < n) & ~overlap[I, J]
-        valid[:, 3] = valid[:, 2]
-        cand = np.flatnonzero(valid.ravel())
-        self.segment_tests += len(cand)
-        p, t = cand >> 2, cand & 3
-        i, j = I[p], J[p]
-        alpha = beta[p] + np.where(t & 1, 1.0, -1.0) * np.where(t < 2, a_out[p], a_in[p])
-        ux, uy = np.cos(alpha), np.sin(alpha)
-        side = np.where(t < 2, 1.0, -1.0)
-        ax, ay = cx[i] + R[i] * ux, cy[i] + R[i] * uy
-        bx, by = cx[j] + side * R[j] * ux, cy[j] + side * R[j] * uy
-        angle_j = np.arctan2(by - cy[j], bx - cx[j])
-        xmin, xmax, ymin, ymax = self.bounds
-        ok = (xmin <= bx) & (bx <= xmax) & (ymin <= by) & (by <= ymax) & (xmin <= ax) & (ax <= xmax) & (ymin <= ay) & (ay <= ymax)
-        circle_i, circle_j = i < n, j < n
-        if point_union is not None:
-            ok &= ~(circle_i & point_union.contains(alpha, np.where(circle_i, i, 0)))
-            ok &= ~(circle_j & point_union.contains(angle_j, np.where(circle_j, j, 0)))
-        # exact segment test against the disks in each pair's capsule
-        if n:
-            reach_p = np.maximum(Ri, Rj) + 1e-9 * (1.0 + max(self.bounds[1], self.bounds[3], self.Rmax))
-            ex_p, ey_p = dx / safe, dy / safe
-            hit = np.zeros(len(cand), dtype=bool)
-            live = np.flatnonzero(ok)  # candidates still in, grouped by pair
-            cand_of_pair = np.searchsorted(p[live], np.arange(P + 1))
-            own_i = np.flatnonzero(I < n)
-            rows = max(1, DENSE_LIMIT // n)
-            for s in range(0, P, rows):
-                e = min(P, s + rows)
-                fx = self.cx[None, :] - cx[I[s:e], None]
-                fy = self.cy[None, :] - cy[I[s:e], None]
-                along = fx * ex_p[s:e, None] + fy * ey_p[s:e, None]
-                across = fx * ey_p[s:e, None] - fy * ex_p[s:e, None]
-                reach = self.R[None, :] + reach_p[s:e, None]
-                near = (np.abs(across) <= reach) & (along >= -reach) & (along <= d[s:e, None] + reach)
-                # not against the pair's own disks (J >= n for a point, I >= n for start-goal)
-                rows_i = own_i[(own_i >= s) & (own_i < e)]
-                near[rows_i - s, I[rows_i]] = False
-                rows_j = rows_i[J[rows_i] < n]
-                near[rows_j - s, J[rows_j]] = False
-                flat = near.ravel().nonzero()[0]
-                pp = flat // n
-                kk = flat - pp * n
-                pp += s
-                owner, seg = expand_ranges(cand_of_pair[pp], cand_of_pair[pp + 1] - cand_of_pair[pp])
-                k = kk[owner]
-                seg = live[seg]
-                fx, fy = ax[seg] - self.cx[k], ay[seg] - self.cy[k]
-                ddx, ddy = bx[seg] - ax[seg], by[seg] - ay[seg]
-                len_sq = ddx * ddx + ddy * ddy
-                along = -(fx * ddx + fy * ddy) / np.where(len_sq > 0.0, len_sq, 1.0)
-                along = np.minimum(np.maximum(along, 0.0), 1.0)
-                gx_, gy_ = fx + along * ddx, fy + along * ddy
-                hit[seg[gx_ * gx_ + gy_ * gy_ <= self._graze_sq[k]]] = True
-            ok &= ~hit
-        self._small_tables(i[ok], j[ok], alpha[ok], angle_j[ok], ax[ok], ay[ok], bx[ok], by[ok], blo, bhi, bfam)
-
-    def _small_tables(self, i, j, alpha, angle_j, ax, ay, bx, by, blo, bhi, bfam) -> None:
-        """Nodes, per-node segment ends and per-circle arcs of the free segments (i, j)."""
-        n = self.n
-        a_end, b_end = np.flatnonzero(i < n), np.flatnonzero(j < n)
-        na = len(a_end)
-        end_circle = np.concatenate((i[a_end], j[b_end]))
-        end_angle = _mod2pi(np.concatenate((alpha[a_end], angle_j[b_end])))
-        by_angle = np.argsort(end_angle, kind="stable")
-        order = by_angle[np.argsort(end_circle[by_angle], kind="stable")]
-        pos = np.empty(len(order), dtype=np.int64)
-        pos[order] = np.arange(2, len(order) + 2)
-        node_a = np.zeros(len(i), dtype=np.int64)  # the start-goal segment starts at START
-        node_a[a_end] = pos[:na]
-        node_b = np.where(j == n, self.START, self.GOAL)
-        node_b[b_end] = pos[na:]
-        length = np.hypot(bx - ax, by - ay)
-        end_seg = np.concatenate((a_end, b_end))
-        other = np.concatenate((node_b[a_end], node_a[b_end]))
-        other = np.where(other == self.START, -1, other)  # no edges back to the start
-        circle = end_circle[order]
-        ang = end_angle[order]
-        # arcs between angularly consecutive nodes of each circle (those with >= 2 nodes)
-        first = np.searchsorted(circle, np.arange(n + 1))
-        E = len(order)
-        k = np.arange(E)
-        last = first[circle + 1] - 1
-        wrap = k == last
-        nxt = np.where(wrap, first[circle], k + 1)
-        sweep = ang[nxt] - ang + np.where(wrap, TWO_PI, 0.0)
-        arc_free = first[circle + 1] - first[circle] >= 2
-        if len(blo) and E:
-            by_circle = np.argsort(bfam, kind="stable")
-            ilo, iw = _mod2pi(blo[by_circle]), (bhi - blo)[by_circle]
-            istart = np.searchsorted(bfam[by_circle], np.arange(n + 1))
-            owner, q = expand_ranges(istart[circle], istart[circle + 1] - istart[circle])
-            s = ang[owner]
-            meets = (_mod2pi(s - ilo[q]) <= iw[q]) | (_mod2pi(ilo[q] - s) <= sweep[owner])
-            arc_free[owner[meets]] = False
-        (sx, gx), (sy, gy) = self.x[:2], self.y[:2]
-        xs, ys = np.concatenate((ax[a_end], bx[b_end]))[order], np.concatenate((ay[a_end], by[b_end]))[order]
+        """Worlds of at most SMALL_WORLD disks: every free segment and arc in one vectorised
+        pass (:func:`small_world_tangents.small_world_tables`); tangent points become nodes
+        2, 3, ... in order of (circle, angle), and opening a circle then only writes its
+        nodes' adjacency lists from the tables."""
+        tables = small_world_tables(self.cx, self.cy, self.R, self.bounds, self.disks, self._pinch, self._graze_sq, (self.x[0], self.y[0]), self.goal)
+        self.segment_tests += tables.segment_tests
         # in place: the search holds these lists
-        self.x.extend(xs.tolist())
-        self.y.extend(ys.tolist())
-        self.circle.extend(circle.tolist())
-        self.angle.extend(ang.tolist())
-        self.h.extend(np.hypot(xs - gx, ys - gy).tolist())
-        self.adjacency.extend([None] * E)
-        from_start = np.flatnonzero((j == n) | (i == n))
-        targets = np.where(i[from_start] == n, self.GOAL, node_a[from_start]).tolist()
-        self.adjacency[self.START] = [(v, w, None) for v, w in zip(targets, length[from_start].tolist())]
-        self.segments.extend((self.START, v) for v in targets)
-        self._t_first = first.tolist()
-        self._t_other = other[order].tolist()
-        self._t_length = length[end_seg][order].tolist()
-        self._t_sweep = sweep.tolist()
-        self._t_arc_free = arc_free.tolist()
-        self._t_next = (nxt + 2).tolist()
+        self.x.extend(tables.x)
+        self.y.extend(tables.y)
+        self.circle.extend(tables.circle)
+        self.angle.extend(tables.angle)
+        self.h.extend(tables.h)
+        self.adjacency.extend([None] * len(tables.x))
+        self.adjacency[self.START] = [(v, w, None) for v, w in zip(tables.start_targets, tables.start_lengths)]
+        self.segments.extend((self.START, v) for v in tables.start_targets)
+        self._t_first = tables.first
+        self._t_other = tables.other
+        self._t_length = tables.length
+        self._t_sweep = tables.sweep
+        self._t_arc_free = tables.arc_free
+        self._t_next = tables.next
 
     def _open_small(self, i: int) -> None:
         """Circle i of a small world: its nodes' segment edges and its arcs, from the tables."""
