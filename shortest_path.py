@@ -50,6 +50,9 @@ MAX_CHORDS = 50_000
 MIN_CHORD_ANGLE = 1e-10
 #: an arc widened by this (radians) on each side decides which neighbours limit delta
 NEAR_ARC = 0.05
+#: gaps narrower than this many polyline margins (_PolylineChecker.distance_margin) are closed
+#: when the optimum passes one and its polyline fails (delta <= gap / 4 needs room above the margin)
+GAP_MARGIN_FACTOR = 64.0
 
 
 def shortest_path(
@@ -104,20 +107,44 @@ def shortest_path(
     banned: set[tuple[int, int]] = set()
     expansions = 0
     checker = _PolylineChecker(obstacles, r, X, Y)
+    infimum = None  # the first search's optimum: the infimum over free paths
     for search in range(MAX_SEARCHES):
         nodes, sweeps, optimum, spent, stop = _astar(graph, banned, termination, expansions)
         expansions = spent
         if nodes is None:
+            if infimum is not None:
+                details["optimal_length_unrealised"] = infimum
+                if graph.gap_margin:
+                    stop += f"; every path passes a gap narrower than {graph.gap_margin:.3g} (closed in this search: no polyline can keep the float margin there)"
             return graph, [], result(False, stop, expansions, [], None)
+        if infimum is None:
+            infimum = optimum
         path, bad_edges, info, stop = _free_polyline(graph, nodes, sweeps, optimum, clearance, tolerance, checker, start, goal, termination, expansions)
-        details.update(info, searches=search + 1)
+        details.update(info, searches=search + 1, searched_length=optimum)
         if path is not None:
-            return graph, path, result(True, "solved", expansions, path, optimum)
+            reason = "solved"
+            length = path_length(path)
+            if length > (1.0 + tolerance) * infimum:
+                why = details.get("narrow_gaps_why", "the polyline could not be built near the optimum (edges next to its failures were banned)")
+                details.update(tolerance_met=False, tolerance_note=f"path {length:.9g} > (1 + {tolerance:g}) * optimum {infimum:.9g}: {why}")
+                reason = f"solved; the length tolerance {tolerance:g} is not met (details['tolerance_note'] says why)"
+            return graph, path, result(True, reason, expansions, path, infimum)
         if stop is not None:
-            details["optimal_length_unrealised"] = optimum
+            details["optimal_length_unrealised"] = infimum
             return graph, [], result(False, stop, expansions, [], None)
+        if not graph.gap_margin:
+            margin = GAP_MARGIN_FACTOR * checker.distance_margin
+            narrow = _narrow_gaps(graph, nodes, sweeps, margin)
+            if narrow:
+                # The optimum passes gaps no polyline can keep the checker's margin in: close
+                # gaps that narrow and search again (the infimum stays the first optimum).
+                details["narrow_gaps"] = narrow
+                details["narrow_gaps_why"] = "the optimum passes " + ", ".join(f"a gap of {g:.3g} between {a} and {b}" for a, b, g in narrow) + f", narrower than {margin:.3g} (a returned polyline keeps {checker.distance_margin:.3g} from every disk, so that float checks agree); gaps that narrow were closed"
+                graph = TangentGraph(r, X, Y, obstacles, start, goal, gap_margin=margin)
+                banned = set()
+                continue
         banned.update(bad_edges)
-    details["optimal_length_unrealised"] = optimum
+    details["optimal_length_unrealised"] = infimum
     return graph, [], result(False, "no strictly free polyline found near the optimum (degenerate tangencies)", expansions, [], None)
 
 
@@ -177,7 +204,9 @@ class _PolylineChecker:
         R = obstacles[:, 2] + r
         self.R2 = R**2
         M = max(abs(X), abs(Y), float((np.abs(obstacles[:, :2]).max(axis=1) + R).max()) if len(R) else 0.0)
-        self.margin = 2.0 * MARGIN_ULPS * np.finfo(float).eps * M * R
+        #: the least distance (beyond R_k) a segment keeps: MARGIN_ULPS ulps of M
+        self.distance_margin = MARGIN_ULPS * float(np.finfo(float).eps) * M
+        self.margin = 2.0 * self.distance_margin * R
 
     def failures(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """(bad vertex indices, bad segment indices) of the polyline ``points`` (m, 2)."""
@@ -201,6 +230,47 @@ class _PolylineChecker:
                 ex, ey = fx + t * dx, fy + t * dy
                 bad[s:e] = ~((ex * ex + ey * ey - self.R2[None, :]) > self.margin[None, :]).all(axis=1)
         return bad_vertices, np.flatnonzero(bad)
+
+
+def _narrow_gaps(graph: TangentGraph, nodes: list[int], sweeps: list, margin: float) -> list[tuple[str, str, float]]:
+    """Gaps of width in (0, margin] the optimum passes: between consecutive circles turning
+    opposite ways (an inner tangent runs through their gap) and between an arc's circle and
+    a disk or wall facing it inside the arc. Rows (name, name, gap); disks are named by
+    their obstacle rows; the gap is d - R_i - R_k (from Fractions for disk pairs)."""
+    from fractions import Fraction
+
+    elements, _ = _visits(graph, nodes, sweeps)
+    src, ro, r = graph.disks["source"], graph.disks["ro"], Fraction(graph.r)
+
+    def pair_gap(i, k):
+        d2 = (Fraction(float(graph.cx[i])) - Fraction(float(graph.cx[k]))) ** 2 + (Fraction(float(graph.cy[i])) - Fraction(float(graph.cy[k]))) ** 2
+        s = Fraction(float(ro[i])) + Fraction(float(ro[k])) + 2 * r
+        return float((d2 - s * s) / (2 * s)) if s > 0 else math.inf
+
+    found = []
+    for a, b in zip(elements, elements[1:]):
+        if a[0] == b[0] == "circle" and a[1] != b[1] and (a[2] > 0.0) != (b[2] > 0.0):
+            g = pair_gap(a[1], b[1])
+            if 0.0 < g <= margin:
+                found.append((f"obstacle {min(src[a[1]], src[b[1]])}", f"obstacle {max(src[a[1]], src[b[1]])}", g))
+    for el in elements:
+        if el[0] != "circle":
+            continue
+        i, sweep, a0 = el[1], el[2], graph.angle[el[3]]
+        R = float(graph.R[i])
+        for nb in _neighbours(graph, i, margin):
+            if nb[0] == "wall" and _arc_distance(_arc_angle(nb[1], a0, sweep), abs(sweep)) <= 1e-6 and 0.0 < nb[2] - R <= margin:
+                found.append((f"obstacle {src[i]}", "a wall", nb[2] - R))
+        dx, dy = graph.cx - graph.cx[i], graph.cy - graph.cy[i]
+        for k in np.flatnonzero(np.hypot(dx, dy) - graph.R - R <= margin).tolist():
+            if k == i:
+                continue
+            u = _arc_angle(math.atan2(float(dy[k]), float(dx[k])), a0, sweep)
+            if _arc_distance(u, abs(sweep)) <= 1e-6:
+                g = pair_gap(i, k)
+                if 0.0 < g <= margin:
+                    found.append((f"obstacle {min(src[i], src[k])}", f"obstacle {max(src[i], src[k])}", g))
+    return list(dict.fromkeys(found))
 
 
 def _visits(graph: TangentGraph, nodes: list[int], sweeps: list):

@@ -59,8 +59,12 @@ SMALL_WORLD = 64
 DENSE_PAIRS = 0
 
 
-def prepare_disks(obstacles: np.ndarray, r: float, xmax: float, ymax: float) -> dict[str, Any]:
+def prepare_disks(obstacles: np.ndarray, r: float, xmax: float, ymax: float, gap_margin: float = 0.0) -> dict[str, Any]:
     """The C-space disks that matter, and which of them touch or overlap.
+
+    ``gap_margin`` >= 0 (a length): pairs and walls whose gap is at most this count as
+    touching (0: exact touching). A positive margin closes gaps too narrow for a polyline
+    to pass with the float margin it keeps (see :mod:`shortest_path`).
 
     Drops disks that cannot reach B, disks centred beyond a wall that touch it (or miss B)
     exactly (they meet B in one boundary point at most, so they do not change the infimum;
@@ -87,7 +91,7 @@ def prepare_disks(obstacles: np.ndarray, r: float, xmax: float, ymax: float) -> 
     keep[touching] = False
     source = np.flatnonzero(keep)
     cx, cy, ro, R = cx[keep], cy[keep], ro[keep], R[keep]
-    a, b = _overlap_pairs(cx, cy, ro, R, r)
+    a, b = _overlap_pairs(cx, cy, ro, R, r, gap_margin)
     dropped = 0
     if len(a):
         # b inside a: |c_a - c_b| <= R_a - R_b = r_a - r_b, exactly (and the mirror case).
@@ -118,13 +122,13 @@ def prepare_disks(obstacles: np.ndarray, r: float, xmax: float, ymax: float) -> 
     order = np.argsort(both_a, kind="stable")
     nb_item = both_b[order]
     nb_start = np.searchsorted(both_a[order], np.arange(n + 1))
-    rr = np.full(n, r)
+    rr, gm = np.full(n, r), np.full(n, float(gap_margin))
     walls = np.stack(
         (
-            exact_sum_sign(np.stack((cx, -ro, -rr, -rr), 1).reshape(-1, 4)) <= 0,
-            exact_sum_sign(np.stack((cx, ro, rr, rr, np.full(n, -xmax)), 1).reshape(-1, 5)) >= 0,
-            exact_sum_sign(np.stack((cy, -ro, -rr, -rr), 1).reshape(-1, 4)) <= 0,
-            exact_sum_sign(np.stack((cy, ro, rr, rr, np.full(n, -ymax)), 1).reshape(-1, 5)) >= 0,
+            exact_sum_sign(np.stack((cx, -ro, -rr, -rr, -gm), 1).reshape(-1, 5)) <= 0,
+            exact_sum_sign(np.stack((cx, ro, rr, rr, gm, np.full(n, -xmax)), 1).reshape(-1, 6)) >= 0,
+            exact_sum_sign(np.stack((cy, -ro, -rr, -rr, -gm), 1).reshape(-1, 5)) <= 0,
+            exact_sum_sign(np.stack((cy, ro, rr, rr, gm, np.full(n, -ymax)), 1).reshape(-1, 6)) >= 0,
         ),
         axis=1,
     ).reshape(n, 4)
@@ -164,28 +168,29 @@ def _outside_wall_contacts(cx, cy, ro, r, xmax, ymax, rows: np.ndarray) -> tuple
     return np.concatenate(found), np.concatenate(contacts).reshape(-1, 4)
 
 
-def _overlap_pairs(cx, cy, ro, R, r) -> tuple[np.ndarray, np.ndarray]:
-    """Pairs (a, b), a != b, with |c_a - c_b| <= R_a + R_b exactly (each pair once)."""
+def _overlap_pairs(cx, cy, ro, R, r, gap_margin: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
+    """Pairs (a, b), a != b, with |c_a - c_b| <= R_a + R_b + gap_margin exactly (each pair once)."""
     n = len(R)
     if n < 2:
         empty = np.empty(0, dtype=np.int64)
         return empty, empty
     order = np.argsort(cx, kind="stable")
     xs = cx[order]
-    window = xs + R[order] + R.max()
+    window = xs + R[order] + R.max() + gap_margin
     window = window + 1e-9 * (np.abs(window) + 1.0)
     hi = np.searchsorted(xs, window, side="right")
     lo = np.arange(1, n + 1)
     owner, index = expand_ranges(lo, np.maximum(hi - lo, 0))
     a, b = order[owner], order[index]
     dx, dy = cx[a] - cx[b], cy[a] - cy[b]
-    reach = R[a] + R[b]
+    reach = R[a] + R[b] + gap_margin
     near = dx * dx + dy * dy <= reach * reach * (1.0 + 1e-9)
     a, b = a[near], b[near]
     if len(a) == 0:
         return a, b
     rr = np.full(len(a), r)
-    touching = within_reach(np.stack((cx[a], cy[a]), 1), np.stack((cx[b], cy[b]), 1), np.stack((ro[a], ro[b], rr, rr), 1))
+    terms = (ro[a], ro[b], rr, rr, np.full(len(a), float(gap_margin))) if gap_margin else (ro[a], ro[b], rr, rr)
+    touching = within_reach(np.stack((cx[a], cy[a]), 1), np.stack((cx[b], cy[b]), 1), np.stack(terms, 1))
     return a[touching], b[touching]
 
 
@@ -196,6 +201,8 @@ class TangentGraph:
         robot_radius, xmax, ymax: the robot and the workspace [0, xmax] x [0, ymax].
         obstacles: (n, 3) array of (x, y, r_o) (as :func:`obstacle.parse_circular_obstacles`).
         start, goal: free positions in B (may lie on a wall).
+        gap_margin: gaps (between disks, or a disk and a wall) of at most this length count
+            as closed (:func:`prepare_disks`); 0: only exact touching.
 
     Node 0 is the start, node 1 the goal. ``adjacency[u]`` lists ``(v, length, sweep)``:
     ``sweep`` is None for a segment, else the signed angle (counter-clockwise positive) of
@@ -204,10 +211,11 @@ class TangentGraph:
 
     START, GOAL = 0, 1
 
-    def __init__(self, robot_radius: float, xmax: float, ymax: float, obstacles: np.ndarray, start: tuple[float, float], goal: tuple[float, float]):
+    def __init__(self, robot_radius: float, xmax: float, ymax: float, obstacles: np.ndarray, start: tuple[float, float], goal: tuple[float, float], gap_margin: float = 0.0):
         self.r = float(robot_radius)
+        self.gap_margin = float(gap_margin)
         self.bounds = (self.r, float(xmax) - self.r, self.r, float(ymax) - self.r)
-        disks = prepare_disks(obstacles, self.r, float(xmax), float(ymax))
+        disks = prepare_disks(obstacles, self.r, float(xmax), float(ymax), self.gap_margin)
         self.disks = disks
         self.cx, self.cy, self.R = disks["cx"], disks["cy"], disks["R"]
         self.n = len(self.R)
