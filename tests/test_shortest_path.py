@@ -285,23 +285,82 @@ def test_near_touching_disks_give_few_chords(seed, side, gap):
     """A disk within ~1e-13 of touching a circle the path turns on: the chord angle is
     local to that disk's window, so the polyline stays small (it took 440 000 vertices at
     1e-12 and ran out of memory at 1e-13 when the chord angle came from the smallest gap).
-    Bound: ~82 chords per full turn at tolerance 1e-3 plus ~40 halvings per tight gap."""
+    Bound: ~82 chords per full turn at tolerance 1e-3 plus ~40 halvings per tight gap.
+
+    A gap of ~1e-15 on the arc is narrower than the margin a polyline keeps (a few ulps of
+    the coordinates): the infimum passes it but no returned path can, and the planner must
+    say so (this test used to pass only because optimal_length was the second search's)."""
     world = _near_touching(_random_world(seed, 68, size=20.0, r=0.2), gap, side)
     assert world is not None
     r, X, Y, obstacles, start, goal = world
     G, p, result = _solve(r, X, Y, obstacles, start, goal)
-    _assert_good(r, X, Y, obstacles, start, goal, p, result)
     assert len(p) < 150
+    if side == "arc" and gap < 1e-14:
+        _assert_honest_above_tolerance(r, X, Y, obstacles, start, goal, p, result)
+        reference = _solve(*_near_touching(_random_world(seed, 68, size=20.0, r=0.2), 1e-12, side))[2]
+        assert result.optimal_length == pytest.approx(reference.optimal_length, rel=1e-9)
+        return
+    _assert_good(r, X, Y, obstacles, start, goal, p, result)
+
+
+def _assert_honest_above_tolerance(r, X, Y, obstacles, start, goal, p, result, tolerance=1e-3):
+    """A valid path above the tolerance, reported as such, optimal_length the infimum."""
+    assert result.solved and "tolerance" in result.reason and "not met" in result.reason, result.reason
+    assert p[0] == start and p[-1] == goal
+    problems = path_violations(p, r, X, Y, obstacles, start, goal)
+    assert not problems, problems[:3]
+    length = sum(math.dist(a, b) for a, b in zip(p, p[1:]))
+    assert length > (1 + tolerance) * result.optimal_length
+    assert result.details["tolerance_met"] is False and result.details["narrow_gaps"]
+    assert "gap" in result.details["tolerance_note"]
+    # the path is within tolerance of the optimum with the narrow gaps closed
+    assert length <= (1 + tolerance) * result.details["searched_length"]
+
+
+def test_pair_a_sub_ulp_gap_apart_is_reported_not_hidden():
+    """large_worlds seed 91 cut to two disks: (18, 17.5, 1) and (18, 19.35, 0.25), r = 0.3,
+    are 1.44e-15 apart in exact arithmetic (19.35 rounds up). The infimum runs through the
+    gap; no polyline keeping a float-resolvable margin can, so the path goes round and says
+    so, and optimal_length stays the infimum (it was the detour's optimum, 15.769 vs the
+    true 13.952 in the 352-disk world, with a path 12 % longer than the true optimum)."""
+    from fractions import Fraction
+
+    r, X, Y = 0.3, 30.0, 30.0
+    obstacles = [(18.0, 17.5, 1.0), (18.0, 19.35, 0.25)]
+    start, goal = (16.5, 18.3), (19.5, 19.3)
+    d2 = (Fraction(19.35) - Fraction(17.5)) ** 2
+    reach = Fraction(1.0) + Fraction(0.25) + 2 * Fraction(r)
+    assert 0 < d2 - reach * reach < Fraction(1, 10**13)  # apart, by less than the margin
+    G, p, result = _solve(r, X, Y, obstacles, start, goal)
+    _assert_honest_above_tolerance(r, X, Y, obstacles, start, goal, p, result)
+    assert ("obstacle 0", "obstacle 1") == result.details["narrow_gaps"][0][:2]
+    # the infimum: the same pair opened to a 1e-9 gap (continuous in the gap)
+    opened = [obstacles[0], (18.0, 19.35 + 1e-9, 0.25)]
+    G2, p2, wide = _solve(r, X, Y, opened, start, goal)
+    _assert_good(r, X, Y, opened, start, goal, p2, wide)
+    assert result.optimal_length == pytest.approx(wide.optimal_length, rel=1e-8)
+    # the path: within tolerance of the optimum with the pair closed (overlapping by 1e-9)
+    closed = [obstacles[0], (18.0, 19.35 - 1e-9, 0.25)]
+    G3, p3, shut = _solve(r, X, Y, closed, start, goal)
+    _assert_good(r, X, Y, closed, start, goal, p3, shut)
+    assert shut.optimal_length > 1.1 * result.optimal_length
+    assert result.path_length <= (1 + 1e-3) * shut.optimal_length * (1 + 1e-8)
 
 
 def test_one_circle_with_a_near_touching_neighbour_on_the_arc():
     obstacles = [(5.0, 5.0, 1.0)]
     start, goal = (1.0, 4.0), (9.0, 5.5)
+    optima = []
     for gap in (1e-9, 1e-12, 1e-14):
         world = _near_touching((0.5, 10.0, 10.0, obstacles, start, goal), gap, "arc")
         G, p, result = _solve(*world)
-        _assert_good(*world, p, result)
         assert len(p) < 100
+        optima.append(result.optimal_length)
+        if gap < 4e-14:  # below 4 polyline margins (~9e-15 here): delta <= gap / 4 cannot keep one
+            _assert_honest_above_tolerance(*world, p, result)
+            assert optima[-1] == pytest.approx(optima[0], rel=1e-7)
+        else:
+            _assert_good(*world, p, result)
 
 
 def _needle_gap_world():
