@@ -94,8 +94,8 @@ class CircularMobileRobotPathPlanning:
             positive.
 
     Every ``plan`` first decides exactly whether a path exists (:class:`barrier.ContactGraph`,
-    built at the first ``plan`` and kept): if not, it returns at once with the proof in
-    ``last_result.certificate``.
+    built here, like the collision checker's obstacle grid, since it depends on the world
+    only): if not, it returns at once with the proof in ``last_result.certificate``.
 
     Raises:
         TypeError, ValueError: for bad input, naming what is wrong.
@@ -171,8 +171,9 @@ class CircularMobileRobotPathPlanning:
         self.length_tolerance = finite_number(length_tolerance, "length_tolerance")
         if not self.length_tolerance > 0:
             raise ValueError(f"length_tolerance must be positive (a relative excess over the optimum, e.g. 1e-3), got {length_tolerance!r}")
-        #: the graph of touching C-space obstacles, made by the first plan() and kept
-        self.contact_graph: ContactGraph | None = None
+        #: the graph of touching C-space obstacles and walls: a property of the world, made
+        #: here with the obstacle grid, so that every plan() only asks it (tens of us)
+        self.contact_graph = ContactGraph(r, self.Xmax, self.Ymax, self.obstacles)
         #: the PRM roadmap (algorithm="prm"), made by the first plan() and kept
         self.roadmap: ProbabilisticRoadmap | None = None
         self.last_result: PlannerResult | None = None
@@ -206,11 +207,9 @@ class CircularMobileRobotPathPlanning:
         Raises:
             TypeError, ValueError: qI or qG malformed, outside the box or in collision.
         """
-        began = time.perf_counter()
         start = self._configuration(qI, "qI")
         goal = self._configuration(qG, "qG")
-        if self.contact_graph is None:
-            self.contact_graph = ContactGraph(self.robot_radius, self.Xmax, self.Ymax, self.obstacles)
+        began = time.perf_counter()
         certificate = self.contact_graph.barrier(start[:2], goal[:2])
         if certificate is not None:
             return self._no_path(start, goal, certificate, time.perf_counter() - began)
