@@ -71,16 +71,20 @@ def test_straight_line_world_has_no_barrier(seed, radius_kind, n_obstacles, scal
     assert _world_barrier(world) is None, world.describe()
 
 
+def _world_of_kind(seed, radius_kind, n_clutter, kind):
+    """A world of tests/worlds.py by name: "wall" (closed), "straight line", or "ring around goal/start"."""
+    if kind == "wall":
+        return wall_world(seed, radius_kind, 8 + seed % 30, None, n_clutter)
+    if kind == "straight line":
+        return straight_line_world(seed, radius_kind, n_clutter)
+    return ring_world(seed, radius_kind, n_clutter, kind.split()[-1])
+
+
 @settings(deadline=None, max_examples=30)
 @given(st.integers(0, 10**6), st.sampled_from(RADIUS_KINDS), st.integers(0, 200), st.sampled_from(["ring around goal", "ring around start", "wall", "straight line"]))
 def test_the_lean_and_the_vectorised_paths_agree(seed, radius_kind, n_clutter, kind):
     # Small worlds take plain-Python paths, large ones numpy and a grid; force each both ways.
-    if kind == "wall":
-        world = wall_world(seed, radius_kind, 8 + seed % 30, None, n_clutter)
-    elif kind == "straight line":
-        world = straight_line_world(seed, radius_kind, n_clutter)
-    else:
-        world = ring_world(seed, radius_kind, n_clutter, kind.split()[-1])
+    world = _world_of_kind(seed, radius_kind, n_clutter, kind)
     obstacles = parse_circular_obstacles(world.obstacles)
     answers = []
     for all_pairs, vector in ((10**9, 10**9), (0, 0), (10**9, -1), (1, 10**9)):
@@ -178,12 +182,7 @@ def test_few_disks_touch_and_reach_walls_exactly(seed, n, r, scalar):
 @settings(deadline=None, max_examples=30)
 @given(st.integers(0, 10**6), st.sampled_from(RADIUS_KINDS), st.integers(0, 60), st.sampled_from(["ring around goal", "ring around start", "wall", "straight line"]))
 def test_the_plain_float_and_numpy_constructions_agree(seed, radius_kind, n_clutter, kind):
-    if kind == "wall":
-        world = wall_world(seed, radius_kind, 8 + seed % 30, None, n_clutter)
-    elif kind == "straight line":
-        world = straight_line_world(seed, radius_kind, n_clutter)
-    else:
-        world = ring_world(seed, radius_kind, n_clutter, kind.split()[-1])
+    world = _world_of_kind(seed, radius_kind, n_clutter, kind)
     obstacles = parse_circular_obstacles(world.obstacles)
     answers = []
     for scalar_limit in (10**9, -1):
