@@ -7,8 +7,9 @@
 For each world file (keys robot_radius, Xmax, Ymax, obstacles, qI, qG, solvable): the best
 of several runs (timeit) of building the graph, of one query on the built graph, and of
 the two together, in milliseconds; whether a barrier was found and whether that matches
-the file's "solvable". ``--random N ...`` adds unsolvable worlds of tests/worlds.py (a ring
-round the goal, an unbroken wall) with about N obstacles each. No assertion on times.
+the file's "solvable". ``--random N ...`` adds the benchmark's held-out unsolvable worlds
+(:func:`unsolvable_worlds.held_out_world`: a random forest with a ring round the goal or a
+wall across the box) with N obstacles each, two seeds. No assertion on times.
 """
 
 from __future__ import annotations
@@ -21,10 +22,12 @@ import sys
 import timeit
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-sys.path[:0] = [ROOT, os.path.join(ROOT, "tests")]
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path[:0] = [ROOT, HERE]
 
 from barrier import ContactGraph  # noqa: E402
 from obstacle import parse_circular_obstacles  # noqa: E402
+from unsolvable_worlds import held_out_world  # noqa: E402
 
 
 def best_ms(call, budget=0.3):
@@ -48,7 +51,7 @@ def measure(name, r, X, Y, obstacles, qI, qG, solvable):
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("worlds", nargs="*", default=sorted(glob.glob(os.path.join(ROOT, "..", "..", "shared", "scenarios", "*.json"))) or sorted(glob.glob("/work/shared/scenarios/*.json")))
+    parser.add_argument("worlds", nargs="*", default=sorted(glob.glob(os.path.join(ROOT, "..", "shared", "scenarios", "*.json"))))
     parser.add_argument("--random", nargs="*", type=int, default=[], help="obstacle counts of random unsolvable worlds")
     args = parser.parse_args()
     print("| world | n | graph ms | barrier() ms | both ms | answer | matches solvable |")
@@ -58,16 +61,10 @@ def main() -> None:
             world = json.load(f)
         name = world.get("name", os.path.basename(path))
         print(measure(name, world["robot_radius"], world["Xmax"], world["Ymax"], world["obstacles"], world["qI"][:2], world["qG"][:2], world.get("solvable")), flush=True)
-    if args.random:
-        from worlds import ring_world, wall_world
-
-        for n in args.random:
-            for seed in range(2):
-                ring = ring_world(seed, "normal", n, "goal")
-                print(measure(f"ring_world(seed={seed}, clutter={n})", ring.robot_radius, ring.xmax, ring.ymax, ring.obstacles, ring.qI, ring.qG, False), flush=True)
-                wall = wall_world(seed, "normal", max(8, n // 10), None, n - max(8, n // 10))
-                print(measure(f"wall_world(seed={seed}, {len(wall.obstacles)})", wall.robot_radius, wall.xmax, wall.ymax, wall.obstacles, wall.qI, wall.qG, False), flush=True)
-
+    for n in args.random:
+        for seed in range(2):
+            world = held_out_world(n, seed)
+            print(measure(world.name, world.robot_radius, world.Xmax, world.Ymax, world.obstacles, world.qI[:2], world.qG[:2], False), flush=True)
 
 if __name__ == "__main__":
     main()
