@@ -25,8 +25,8 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path[:0] = [ROOT, HERE]
 
-from barrier import ContactGraph  # noqa: E402
-from obstacle import parse_circular_obstacles  # noqa: E402
+from diskplan.complete.contact_graph import ContactGraph  # noqa: E402
+from diskplan.world.obstacles import parse_circular_obstacles  # noqa: E402
 from unsolvable_worlds import held_out_world  # noqa: E402
 
 

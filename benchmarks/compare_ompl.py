@@ -101,16 +101,16 @@ import numpy as np  # noqa: E402
 import ompl_side  # noqa: E402
 from certificate_check import certificate_problems  # noqa: E402
 from exact_check import path_violations  # noqa: E402
-from midterm import CircularMobileRobotPathPlanning  # noqa: E402
+from diskplan.path_planning import CircularMobileRobotPathPlanning  # noqa: E402
 from tables import (  # noqa: E402
     anchor_table, certificate_table, decision_cost_table, format_table, held_out_table, length_table, plot_ratios,
     render, summarize,
 )
 from unsolvable_worlds import held_out_worlds  # noqa: E402
-from world_files import COURSE_EXAMPLE, World, load_world  # noqa: E402
+from diskplan.world.scenario import COURSE_EXAMPLE, Scenario, load_world  # noqa: E402
 
 try:  # the complete planner's decision (issue 9); the certificate tables are skipped without it
-    from midterm import find_barrier  # noqa: E402
+    from diskplan.complete.contact_graph import find_barrier  # noqa: E402
 except ImportError as _error:
     find_barrier = None
     FIND_BARRIER_MISSING = str(_error)
@@ -179,7 +179,7 @@ def default_world_files() -> list[str]:
     return sorted(glob.glob(os.path.join(ROOT, "examples", "*.json")))
 
 
-def load_worlds(paths: Sequence[str]) -> list[World]:
+def load_worlds(paths: Sequence[str]) -> list[Scenario]:
     """The worlds to benchmark: the files given, else examples/*.json, else the course's example."""
     files = list(paths) or default_world_files()
     if not files:
@@ -221,7 +221,7 @@ def certificate_chain(certificate: Any) -> list[Any]:
             for e in getattr(certificate, "chain", [])]
 
 
-def run_ours(world: World, pair: str, seed: int, args: argparse.Namespace) -> list[Record]:
+def run_ours(world: Scenario, pair: str, seed: int, args: argparse.Namespace) -> list[Record]:
     """Time this package's ``plan()`` once (twice for PRM: first and second query).
 
     Paths go through :mod:`exact_check`, certificates (``last_result.certificate``)
@@ -263,7 +263,7 @@ def run_ours(world: World, pair: str, seed: int, args: argparse.Namespace) -> li
     return records
 
 
-def find_optima(worlds: Sequence[World], args: argparse.Namespace) -> dict[str, dict[str, Any]]:
+def find_optima(worlds: Sequence[Scenario], args: argparse.Namespace) -> dict[str, dict[str, Any]]:
     """The exact optimum of every solvable world: ``optimal_length`` of one untimed
     ``algorithm="shortest"`` run (seed 0), with that run's path length, time and violations."""
     optima = {}
@@ -278,7 +278,7 @@ def find_optima(worlds: Sequence[World], args: argparse.Namespace) -> dict[str, 
     return optima
 
 
-def time_decision(world: World, repeats: int, held_out: bool = False) -> Decision:
+def time_decision(world: Scenario, repeats: int, held_out: bool = False) -> Decision:
     """Time ``find_barrier`` ``repeats`` times on ``world`` and check its certificate, if any."""
     seconds, certificate = [], None
     for _ in range(repeats):
@@ -297,7 +297,7 @@ def time_decision(world: World, repeats: int, held_out: bool = False) -> Decisio
 
 
 # --------------------------------------------------------------------------- OMPL
-def ompl_records(world: World, row: str, seed: int, queries: Sequence[tuple[str, Any, Any]],
+def ompl_records(world: Scenario, row: str, seed: int, queries: Sequence[tuple[str, Any, Any]],
                  solves: Sequence[ompl_side.OmplSolve]) -> list[Record]:
     """Records of OMPL's solves, every path through the exact check (endpoints within the goal threshold)."""
     records = []
@@ -313,7 +313,7 @@ def ompl_records(world: World, row: str, seed: int, queries: Sequence[tuple[str,
     return records
 
 
-def run_ompl(modules, world: World, pair: str, seed: int, is_valid: Callable[[Any], bool], args: argparse.Namespace) -> list[Record]:
+def run_ompl(modules, world: Scenario, pair: str, seed: int, is_valid: Callable[[Any], bool], args: argparse.Namespace) -> list[Record]:
     """Time OMPL's ``ss.solve()`` once (twice for PRM) with its default sampled motion validator."""
     queries = [(pair, world.qI, world.qG)]
     if pair == "prm":
@@ -326,7 +326,7 @@ def run_ompl(modules, world: World, pair: str, seed: int, is_valid: Callable[[An
     return ompl_records(world, pair, seed, queries, solves)
 
 
-def run_anchor(modules, world: World, anchor: str, seed: int, is_valid: Callable[[Any], bool], args: argparse.Namespace) -> list[Record]:
+def run_anchor(modules, world: Scenario, anchor: str, seed: int, is_valid: Callable[[Any], bool], args: argparse.Namespace) -> list[Record]:
     """Run OMPL's optimising planner for --anchor-time with the exact motion validator and the length objective."""
     queries = [(anchor, world.qI, world.qG)]
     solves = ompl_side.solve(
@@ -346,7 +346,7 @@ def row_label(row: str, side: str) -> str:
 
 
 # ------------------------------------------------------------------------ report
-def report(records: Sequence[Record], worlds: Sequence[World], rows: Sequence[str], optima: dict[str, dict],
+def report(records: Sequence[Record], worlds: Sequence[Scenario], rows: Sequence[str], optima: dict[str, dict],
            decisions: Sequence[Decision], time_limit: float, anchor_time: float, notes: dict[str, str],
            markdown: bool) -> list[dict[str, Any]]:
     """Print every table (those without data are left out, with a line saying why); return the main table's lines."""
@@ -438,7 +438,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     if args.held_out < 0 or args.barrier_repeats < 1:
         raise SystemExit("error: --held-out must be >= 0 and --barrier-repeats >= 1")
     if args.max_iterations is None:
-        args.max_iterations = getattr(sys.modules["midterm"], "DEFAULT_MAX_ITERATIONS", 200_000)
+        args.max_iterations = getattr(sys.modules["diskplan.path_planning"], "DEFAULT_MAX_ITERATIONS", 200_000)
     try:
         worlds = load_worlds(args.worlds)
     except ValueError as error:

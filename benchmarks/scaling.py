@@ -57,8 +57,8 @@ for _path in (HERE, ROOT):
 import numpy as np  # noqa: E402
 
 from exact_check import path_violations, segment_collisions  # noqa: E402
-from midterm import CircularMobileRobotPathPlanning  # noqa: E402
-from world_files import World, save_world  # noqa: E402
+from diskplan.path_planning import CircularMobileRobotPathPlanning  # noqa: E402
+from diskplan.world.scenario import Scenario, save_world  # noqa: E402
 
 PARTS = ("tree", "obstacles", "draw", "memory")
 #: obstacles per unit area of the random forests
@@ -70,7 +70,7 @@ CORRIDOR_MARGIN = 0.05
 
 
 # ------------------------------------------------------------------------ worlds
-def ring_world(seed: int = 0) -> World:
+def ring_world(seed: int = 0) -> Scenario:
     """A 100 x 100 world whose goal (75, 75) is enclosed by a ring of overlapping obstacles.
 
     12 obstacles of radius 0.5 at distance 3 from the goal; with the robot's radius 0.5
@@ -95,10 +95,10 @@ def ring_world(seed: int = 0) -> World:
         if math.hypot(x - goal[0], y - goal[1]) > 8 + radius and math.hypot(x - 5, y - 5) > 3 + radius:
             scattered.append((float(x), float(y), float(radius)))
     obstacles = [tuple(map(float, o)) for o in ring] + scattered
-    return World("ring_100", r, size, size, obstacles, (5.0, 5.0), (float(goal[0]), float(goal[1])), solvable=False)
+    return Scenario("ring_100", r, size, size, obstacles, (5.0, 5.0), (float(goal[0]), float(goal[1])), solvable=False)
 
 
-def certified_connected(world: World, cell: float) -> bool:
+def certified_connected(world: Scenario, cell: float) -> bool:
     """Whether a conservative grid flood fill proves a free path from qI to qG exists.
 
     The box [r, X - r] x [r, Y - r] is cut into squares of side ``cell``. A square is
@@ -161,7 +161,7 @@ def certified_connected(world: World, cell: float) -> bool:
     return False
 
 
-def forest_world(count: int, seed: int = 0, attempts: int = 10) -> World:
+def forest_world(count: int, seed: int = 0, attempts: int = 10) -> Scenario:
     """``count`` random obstacles at constant density in a square, proven solvable.
 
     The side is L = sqrt(count / FOREST_DENSITY); start (1, 1), goal (L - 1, L - 1);
@@ -183,7 +183,7 @@ def forest_world(count: int, seed: int = 0, attempts: int = 10) -> World:
         for q in (start, goal):
             keep &= np.hypot(obstacles[:, 0] - q[0], obstacles[:, 1] - q[1]) > r + obstacles[:, 2] + CORRIDOR_MARGIN
         kept = obstacles[keep]
-        world = World(f"forest_{count}", r, side, side, [tuple(map(float, o)) for o in kept], start, goal, solvable=True)
+        world = Scenario(f"forest_{count}", r, side, side, [tuple(map(float, o)) for o in kept], start, goal, solvable=True)
         world.note = (f"random forest, density {FOREST_DENSITY}, seed [{seed}, {count}, {attempt}], "
                       f"{len(kept)} of {count} obstacles kept")
         if certified_connected(world, cell):
@@ -198,12 +198,12 @@ def forest_world(count: int, seed: int = 0, attempts: int = 10) -> World:
     return world
 
 
-def make_planner(world: World, seed: int, max_iterations: int | None, time_limit: float | None) -> CircularMobileRobotPathPlanning:
+def make_planner(world: Scenario, seed: int, max_iterations: int | None, time_limit: float | None) -> CircularMobileRobotPathPlanning:
     return CircularMobileRobotPathPlanning(world.robot_radius, world.Xmax, world.Ymax, world.obstacles, seed=seed,
                                            max_iterations=max_iterations, time_limit=time_limit)
 
 
-def timed_plan(world: World, seed: int, max_iterations: int | None, time_limit: float | None):
+def timed_plan(world: Scenario, seed: int, max_iterations: int | None, time_limit: float | None):
     """(seconds of plan() alone, G, path, last_result)."""
     planner = make_planner(world, seed, max_iterations, time_limit)
     gc.collect()

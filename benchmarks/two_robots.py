@@ -36,7 +36,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 if ROOT not in sys.path:
     sys.path.insert(0, ROOT)
 
-from multirobot import COOPERATIVE_EXAMPLE, TwoRobotGridPlanning  # noqa: E402
+from diskplan.multirobot.planner import COOPERATIVE_EXAMPLE, TwoRobotGridPlanning  # noqa: E402
 
 SCENARIOS = os.path.join(os.path.dirname(ROOT), "shared", "scenarios")
 VARIANTS = [

@@ -27,7 +27,7 @@ ROOT = os.path.dirname(HERE)
 if ROOT not in sys.path:
     sys.path.insert(0, ROOT)
 
-from world_files import World  # noqa: E402
+from diskplan.world.scenario import Scenario  # noqa: E402
 
 __all__ = ["HELD_OUT_SIZES", "held_out_world", "held_out_worlds"]
 
@@ -63,7 +63,7 @@ def _wall(x: float, ymax: float, rng: np.random.Generator) -> np.ndarray:
     return np.column_stack([xs, ys, rng.uniform(*BARRIER_RADII, m)])
 
 
-def held_out_world(n_obstacles: int, seed: int, kind: str | None = None) -> World:
+def held_out_world(n_obstacles: int, seed: int, kind: str | None = None) -> Scenario:
     """One unsolvable world with ``n_obstacles`` obstacles.
 
     Args:
@@ -72,7 +72,7 @@ def held_out_world(n_obstacles: int, seed: int, kind: str | None = None) -> Worl
         kind: ``"ring"`` or ``"wall"``; None picks ``"ring"`` for even seeds, ``"wall"`` for odd.
 
     Returns:
-        A :class:`world_files.World` with ``solvable=False`` and ``extra`` holding
+        A :class:`world_files.Scenario` with ``solvable=False`` and ``extra`` holding
         ``{"held_out": {"n": ..., "seed": ..., "kind": ...}, "barrier": chain}``, the
         barrier as a certificate chain (obstacle indices, and for a wall the walls it
         joins) that :mod:`certificate_check` accepts. The box side grows like
@@ -108,7 +108,7 @@ def held_out_world(n_obstacles: int, seed: int, kind: str | None = None) -> Worl
     chain: list = [int(where[k]) for k in range(len(barrier))]
     if kind == "wall":
         chain = ["bottom"] + chain + ["top"]
-    return World(
+    return Scenario(
         name=f"held_out_{kind}_{n_obstacles}_s{seed}",
         robot_radius=ROBOT_RADIUS,
         Xmax=side,
@@ -122,7 +122,7 @@ def held_out_world(n_obstacles: int, seed: int, kind: str | None = None) -> Worl
     )
 
 
-def held_out_worlds(per_size: int, sizes: tuple[int, ...] = HELD_OUT_SIZES) -> list[World]:
+def held_out_worlds(per_size: int, sizes: tuple[int, ...] = HELD_OUT_SIZES) -> list[Scenario]:
     """``per_size`` worlds (seeds 0 .. per_size - 1) for each size in ``sizes``."""
     return [held_out_world(n, seed) for n in sizes for seed in range(per_size)]
 

@@ -11,8 +11,8 @@ import numpy as np
 import pytest
 
 from exact_checker import path_violations
-from midterm import CircularMobileRobotPathPlanning
-from obstacle import CircularObstacle, parse_circular_obstacles
+from diskplan.path_planning import CircularMobileRobotPathPlanning
+from diskplan.world.obstacles import CircularObstacle, parse_circular_obstacles
 
 R, X, Y = 0.5, 6.0, 5.0
 OBSTACLES = [(3.0, 1.5, 1.12), (2.5, 3.0, 0.5)]

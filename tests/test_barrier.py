@@ -16,14 +16,15 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-import barrier
+from diskplan.complete import contact_graph as barrier
 import geometry
 import midterm
-from barrier import BarrierCertificate, ContactGraph, find_barrier
+from diskplan.complete.certificate import BarrierCertificate
+from diskplan.complete.contact_graph import ContactGraph, find_barrier
 from barrier_checker import certificate_problems, touch
 from exact_checker import path_violations
-from midterm import CircularMobileRobotPathPlanning
-from obstacle import CircularObstacle, parse_circular_obstacles
+from diskplan.path_planning import CircularMobileRobotPathPlanning
+from diskplan.world.obstacles import CircularObstacle, parse_circular_obstacles
 from worlds import RADIUS_KINDS, ring_world, straight_line_world, wall_world
 
 FAST = settings(deadline=None, max_examples=40)

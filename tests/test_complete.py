@@ -18,7 +18,8 @@ from hypothesis import strategies as st
 
 from complete_worlds import DiskWorld, chain_world, dyadic_world, random_world
 from exact_checker import path_type_problems, path_violations
-from midterm import CircularMobileRobotPathPlanning, find_barrier
+from diskplan.complete.contact_graph import find_barrier
+from diskplan.path_planning import CircularMobileRobotPathPlanning
 from oracles import brute_force_shortest_length, certificate_problems, exact_segment_free, flood_fill_decision
 from worlds import RADIUS_KINDS, ring_world, straight_line_world, wall_world
 

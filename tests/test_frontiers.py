@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import heapq
 import math
+import os
 from collections import deque
 
 import numpy as np
@@ -15,7 +16,8 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from graph import Graph, frontiers
+from diskplan.graphs import frontiers
+from diskplan.graphs.graph import Graph
 
 seeds = st.integers(0, 2**32 - 1)
 
@@ -253,6 +255,9 @@ def test_graph_get_vertex_path_against_own_searches(seed, n, radius):
             assert len(path) - 1 == levels[goal]
 
 
-def test_frontiers_are_the_projects_queue_module():
-    assert hasattr(frontiers, "QueueAstar") and hasattr(frontiers, "Queue")
-    assert frontiers.__file__.endswith("queue.py")
+def test_the_course_queue_offers_the_packages_frontiers():
+    import queue
+
+    for name in ("Frontier", "QueueBFS", "QueueDFS", "QueueAstar", "get_frontier"):
+        assert getattr(queue, name) is getattr(frontiers, name)
+    assert hasattr(queue, "Queue") and frontiers.__file__.endswith(os.path.join("graphs", "frontiers.py"))

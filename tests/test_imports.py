@@ -25,8 +25,32 @@ def _run(source):
     return done.stdout
 
 
-def test_the_core_modules_are_at_the_root():
-    assert {"geometry", "obstacle", "edge", "graph", "queue", "planning", "midterm", "draw_cspace", "world_files", "main"} <= set(MODULES)
+COURSE_MODULES = {"midterm", "obstacle", "edge", "geometry", "graph", "planning", "queue", "draw_cspace", "main"}
+
+
+def test_the_root_holds_exactly_the_course_modules():
+    assert set(MODULES) == COURSE_MODULES
+
+
+def test_the_course_modules_reexport_the_packages_objects():
+    import draw_cspace
+    import graph
+    import midterm
+    import obstacle
+    import planning
+
+    import diskplan
+    from diskplan.drawing import cspace
+    from diskplan.graphs import components, graph as graph_module, tree
+    from diskplan.sampling import bidirectional, roadmap, single_tree
+
+    assert planning.rrt is single_tree.rrt and planning.rrt_connect is bidirectional.rrt_connect
+    assert planning.prm is roadmap.prm and planning.ProbabilisticRoadmap is roadmap.ProbabilisticRoadmap
+    assert graph.Graph is graph_module.Graph and graph.Tree is tree.Tree and graph.GraphCC is components.GraphCC
+    assert midterm.CircularMobileRobotPathPlanning is diskplan.CircularMobileRobotPathPlanning
+    assert draw_cspace.draw is cspace.draw and obstacle.parse_circular_obstacles is diskplan.world.parse_circular_obstacles
+    for module in (draw_cspace, graph, midterm, obstacle, planning):
+        assert all(hasattr(module, name) for name in module.__all__), module.__name__
 
 
 def test_each_root_module_imports_without_matplotlib():

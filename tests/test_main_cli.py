@@ -134,8 +134,8 @@ def test_a_barrier_is_drawn_in_the_figure(tmp_path):
     from matplotlib.figure import Figure
     from matplotlib.patches import Polygon
 
-    from draw_cspace import draw_plan
-    from midterm import CircularMobileRobotPathPlanning
+    from diskplan.drawing.cspace import draw_plan
+    from diskplan.path_planning import CircularMobileRobotPathPlanning
 
     world = ring_world(4, "normal", 10)
     planner = CircularMobileRobotPathPlanning(world.robot_radius, world.xmax, world.ymax, world.obstacles, algorithm="shortest")

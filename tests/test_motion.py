@@ -120,7 +120,7 @@ def random_polyline(rng, n_points, scale=10.0, duplicates=False):
 # --------------------------------------------------------------- the interface
 def test_midterm_reexports_the_motion_functions():
     import midterm
-    import motion_plan
+    from diskplan.motion import motion_plan
 
     for name in ("motions_from_path", "apply_motions", "motion_parameterisation", "format_motions"):
         assert getattr(midterm, name) is getattr(motion_plan, name)
@@ -128,7 +128,7 @@ def test_midterm_reexports_the_motion_functions():
 
 
 def test_course_example_style_plan_and_format():
-    from motion_plan import apply_motions, format_motions, motions_from_path
+    from diskplan.motion.motion_plan import apply_motions, format_motions, motions_from_path
 
     qI, qG = (0.0, 0.0), (1.0, 1.0, math.pi / 2)
     motions = motions_from_path(qI, qG, [(0.0, 0.0), (1.0, 1.0)])
@@ -153,7 +153,7 @@ def test_course_example_style_plan_and_format():
     duplicates=st.booleans(),
 )
 def test_plan_reaches_every_vertex_and_the_goal(seed, n_points, theta_i, theta_g, duplicates):
-    from motion_plan import apply_motions, motions_from_path
+    from diskplan.motion.motion_plan import apply_motions, motions_from_path
 
     rng = np.random.default_rng(seed)
     p = random_polyline(rng, n_points, duplicates=duplicates)
@@ -180,7 +180,7 @@ def test_plan_reaches_every_vertex_and_the_goal(seed, n_points, theta_i, theta_g
 
 
 def test_reverse_drives_backwards_instead_of_turning_around():
-    from motion_plan import motions_from_path
+    from diskplan.motion.motion_plan import motions_from_path
 
     qI, qG, p = (5.0, 5.0, 0.0), (2.0, 5.0, 0.0), [(5.0, 5.0), (2.0, 5.0)]
     forward = motions_from_path(qI, qG, p)
@@ -191,7 +191,7 @@ def test_reverse_drives_backwards_instead_of_turning_around():
 
 
 def test_two_and_three_entry_configurations():
-    from motion_plan import apply_motions, motions_from_path
+    from diskplan.motion.motion_plan import apply_motions, motions_from_path
 
     p = [(1.0, 1.0), (1.0, 3.0), (4.0, 3.0)]
     m2 = motions_from_path((1.0, 1.0), (4.0, 3.0), p)
@@ -214,7 +214,7 @@ def test_two_and_three_entry_configurations():
     [(0.3, 2.0, 1.7), (3.0, -3.0, 2 * math.pi - 6.0), (-3.0, 3.0, 6.0 - 2 * math.pi), (0.0, math.pi, math.pi)],
 )
 def test_one_point_path_is_a_single_rotation(theta_i, theta_g, expected):
-    from motion_plan import apply_motions, motions_from_path
+    from diskplan.motion.motion_plan import apply_motions, motions_from_path
 
     motions = motions_from_path((2.0, 2.0, theta_i), (2.0, 2.0, theta_g), [(2.0, 2.0)])
     assert len(motions) == 1 and motions[0][0] == "R"
@@ -239,7 +239,8 @@ def _random_world(rng):
 
 
 def test_plans_of_planner_paths_on_random_worlds():
-    from midterm import CircularMobileRobotPathPlanning, apply_motions, motions_from_path
+    from diskplan.motion.motion_plan import apply_motions, motions_from_path
+    from diskplan.path_planning import CircularMobileRobotPathPlanning
 
     rng = np.random.default_rng(5)
     solved = 0
@@ -263,7 +264,7 @@ def test_plans_of_planner_paths_on_random_worlds():
 @settings(max_examples=60, deadline=None)
 @given(seed=st.integers(0, 2**32 - 1), n_points=st.integers(1, 7), radius=st.floats(0.05, 2.0))
 def test_tau_starts_at_qI_ends_at_qG_and_is_continuous(seed, n_points, radius):
-    from motion_plan import apply_motions, motion_parameterisation, motions_from_path
+    from diskplan.motion.motion_plan import apply_motions, motion_parameterisation, motions_from_path
 
     rng = np.random.default_rng(seed)
     p = random_polyline(rng, n_points)
@@ -296,7 +297,7 @@ def test_tau_starts_at_qI_ends_at_qG_and_is_continuous(seed, n_points, radius):
 
 
 def test_tau_time_split_between_rotation_and_translation():
-    from motion_plan import motion_parameterisation
+    from diskplan.motion.motion_plan import motion_parameterisation
 
     # R(pi/2) with radius 2 takes pi of length, T(pi) takes pi: the turn ends at s = 0.5
     tau = motion_parameterisation((0.0, 0.0, 0.0), [("R", math.pi / 2), ("T", math.pi)], rotation_radius=2.0)
@@ -327,7 +328,7 @@ def test_tau_time_split_between_rotation_and_translation():
     ],
 )
 def test_motions_from_path_rejects_bad_input(args, kwargs, error, words):
-    from motion_plan import motions_from_path
+    from diskplan.motion.motion_plan import motions_from_path
 
     with pytest.raises(error) as caught:
         motions_from_path(*args, **kwargs)
@@ -335,7 +336,7 @@ def test_motions_from_path_rejects_bad_input(args, kwargs, error, words):
 
 
 def test_apply_motions_and_tau_reject_bad_input():
-    from motion_plan import apply_motions, motion_parameterisation
+    from diskplan.motion.motion_plan import apply_motions, motion_parameterisation
 
     with pytest.raises(ValueError, match="'R' \\(rotate\\) or 'T'"):
         apply_motions((0, 0), [("X", 1.0)])
@@ -374,8 +375,8 @@ def test_the_example_folder_has_the_five_worlds():
 
 @pytest.mark.parametrize("path", _examples(), ids=lambda f: os.path.basename(f))
 def test_example_world_loads_and_solvable_ones_are_solved(path):
-    from midterm import CircularMobileRobotPathPlanning
-    from world_files import load_world
+    from diskplan.path_planning import CircularMobileRobotPathPlanning
+    from diskplan.world.scenario import load_world
 
     world = load_world(path)
     with open(path, encoding="utf-8") as handle:
@@ -415,8 +416,8 @@ def test_example_world_loads_and_solvable_ones_are_solved(path):
 
 # ---------------------------------------------------------------- animation
 def test_tree_replay_follows_insertion_order_with_splits():
-    from animation import tree_replay
-    from graph import Tree
+    from diskplan.drawing.animation import tree_replay
+    from diskplan.graphs.tree import Tree
 
     tree = Tree()
     tree.add_vertex((0.0, 0.0))
@@ -434,9 +435,9 @@ def test_tree_replay_follows_insertion_order_with_splits():
 
 
 def test_animation_ends_with_the_robot_at_the_goal():
-    from animation import animate_plan
-    from graph import Tree
-    from motion_plan import motions_from_path
+    from diskplan.drawing.animation import animate_plan
+    from diskplan.graphs.tree import Tree
+    from diskplan.motion.motion_plan import motions_from_path
 
     tree = Tree()
     for q in [(1.0, 1.0), (3.0, 1.0), (3.0, 4.0)]:
@@ -492,7 +493,7 @@ def test_main_animate_refuses_formats_it_cannot_write(tmp_path, capsys):
             main.main(["--animate", str(tmp_path / "run.mp4")])
         assert caught.value.code == 2 and "ffmpeg" in capsys.readouterr().err
     else:
-        from animation import check_animation_target
+        from diskplan.drawing.animation import check_animation_target
 
         assert check_animation_target("run.mp4") == "ffmpeg"
 
@@ -503,8 +504,8 @@ def test_static_figure_has_everything_the_issue_asks_for():
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from draw_cspace import draw_plan
-    from midterm import CircularMobileRobotPathPlanning
+    from diskplan.drawing.cspace import draw_plan
+    from diskplan.path_planning import CircularMobileRobotPathPlanning
 
     obstacles = [(3.0, 1.5, 1.12), (2.5, 3.0, 0.5)]
     planner = CircularMobileRobotPathPlanning(0.5, 6.0, 5.0, obstacles, seed=0)

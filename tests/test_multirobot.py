@@ -17,7 +17,7 @@ from fractions import Fraction
 import numpy as np
 import pytest
 
-from multirobot import COOPERATIVE_EXAMPLE, TwoRobotGridPlanning
+from diskplan.multirobot.planner import COOPERATIVE_EXAMPLE, TwoRobotGridPlanning
 
 # --------------------------------------------------------------------------------------
 # The independent checker (works on Fractions or floats)
@@ -446,7 +446,7 @@ def test_fewest_steps_match_brute_force(seed):
 def test_lazily_built_robot_robot_table_agrees(seed, monkeypatch):
     # Wide robots on fine grids get their robot-robot verdicts offset by offset, when
     # first met, instead of a table built up front; force that path on small worlds.
-    import multirobot
+    from diskplan.multirobot import planner as multirobot
 
     monkeypatch.setattr(multirobot, "_TABULATE_LIMIT", 0)
     rng = np.random.default_rng(100 + seed)
@@ -613,7 +613,7 @@ def test_drawing_animation_and_command_line(tmp_path, capsys):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from multirobot import animate_two_robot_plan, draw_two_robot_plan, two_robot_figure
+    from diskplan.multirobot.drawing import animate_two_robot_plan, draw_two_robot_plan, two_robot_figure
 
     planner = TwoRobotGridPlanning(*CORRIDOR, check="timed")
     plan = planner.plan((1.0, 0.5), (3.0, 0.5), (2.0, 0.5), (4.0, 0.5))

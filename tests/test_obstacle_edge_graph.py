@@ -16,10 +16,13 @@ from hypothesis import strategies as st
 from matplotlib.collections import LineCollection, PathCollection
 from matplotlib.figure import Figure
 
-from edge import EdgeStraight
+from diskplan.graphs.edge import EdgeStraight
 from exact_checker import point_clearance, segment_clearance
-from graph import Graph, GraphCC, SwathNearest, Tree
-from obstacle import CircularObstacle, DiskObstacleSet, WorldBoundary2D, construct_cspace_obstacle
+from diskplan.graphs.components import GraphCC
+from diskplan.graphs.graph import Graph, SwathNearest
+from diskplan.graphs.tree import Tree
+from diskplan.collision.disk_set import DiskObstacleSet
+from diskplan.world.obstacles import CircularObstacle, WorldBoundary2D, construct_cspace_obstacle
 
 seeds = st.integers(0, 2**32 - 1)
 

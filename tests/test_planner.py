@@ -18,20 +18,15 @@ from hypothesis import strategies as st
 from matplotlib.collections import LineCollection
 from matplotlib.figure import Figure
 
-import draw_cspace
+from diskplan.drawing import cspace as draw_cspace
 from exact_checker import path_type_problems, path_violations, point_clearance, segment_clearance
-from midterm import CircularMobileRobotPathPlanning
-from obstacle import CircularObstacle, construct_cspace_obstacle, parse_circular_obstacles
-from planning import (
-    DiskCollisionChecker,
-    EuclideanDistanceComputator,
-    PlannerResult,
-    StraightEdgeCreator,
-    TerminationCondition,
-    UniformSampler,
-    path_length,
-    rrt,
-)
+from diskplan.path_planning import CircularMobileRobotPathPlanning
+from diskplan.world.obstacles import CircularObstacle, construct_cspace_obstacle, parse_circular_obstacles
+from diskplan.collision.checker import DiskCollisionChecker
+from diskplan.planning.result import PlannerResult, path_length
+from diskplan.planning.strategies import EuclideanDistanceComputator, StraightEdgeCreator, UniformSampler
+from diskplan.planning.termination import TerminationCondition
+from diskplan.sampling.single_tree import rrt
 from barrier_checker import certificate_problems
 from worlds import RADIUS_KINDS, straight_line_world, wall_world, ring_world
 

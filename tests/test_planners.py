@@ -20,20 +20,16 @@ from hypothesis import strategies as st
 from matplotlib.figure import Figure
 
 from exact_checker import path_type_problems, path_violations
-from graph import GraphCC, TreePair
-from midterm import ALGORITHMS, CircularMobileRobotPathPlanning
-from obstacle import parse_circular_obstacles
-from planning import (
-    CollisionChecker,
-    DiskCollisionChecker,
-    EuclideanDistanceComputator,
-    ProbabilisticRoadmap,
-    StraightEdgeCreator,
-    TerminationCondition,
-    prm,
-    rrt_connect,
-    shortcut_path,
-)
+from diskplan.graphs.components import GraphCC
+from diskplan.graphs.tree import TreePair
+from diskplan.path_planning import ALGORITHMS, CircularMobileRobotPathPlanning
+from diskplan.world.obstacles import parse_circular_obstacles
+from diskplan.collision.checker import CollisionChecker, DiskCollisionChecker
+from diskplan.planning.strategies import EuclideanDistanceComputator, StraightEdgeCreator
+from diskplan.planning.termination import TerminationCondition
+from diskplan.sampling.bidirectional import rrt_connect
+from diskplan.sampling.roadmap import ProbabilisticRoadmap, prm
+from diskplan.sampling.shortcut import shortcut_path
 from barrier_checker import certificate_problems
 from worlds import RADIUS_KINDS, straight_line_world, wall_world
 

@@ -172,11 +172,16 @@ def test_standard_queue_first_then_the_project(tmp_path):
         astar = f.QueueAstar(lambda x: 0.0)
         astar.insert("a", None, 0.0); astar.insert("b", "a", 2.0); astar.insert("c", "a", 1.0)
         assert [astar.pop() for _ in range(3)] == ["a", "c", "b"]
-        # The standard Queue's Empty is the frontiers module's Empty too.
-        assert f.Empty is standard.Empty and f.Queue is standard.Queue
+        # The package never imports the top-level queue.py; loaded by path, that file's
+        # Empty and Queue are the standard ones, and its frontiers the package's.
+        import importlib.util
+        spec = importlib.util.spec_from_file_location("course_queue", {os.path.join(ROOT, "queue.py")!r})
+        course = importlib.util.module_from_spec(spec)
+        spec.loader.exec_module(course)
+        assert course.Empty is standard.Empty and course.Queue is standard.Queue and course.QueueAstar is f.QueueAstar
         try:
             standard.Queue().get_nowait()
-        except f.Empty:
+        except course.Empty:
             pass
         import concurrent.futures
         with concurrent.futures.ThreadPoolExecutor(2) as pool:

@@ -15,9 +15,9 @@ import math
 import numpy as np
 import pytest
 
-import planning
+from diskplan.sampling import single_tree as planning
 from exact_checker import path_violations
-from midterm import CircularMobileRobotPathPlanning
+from diskplan.path_planning import CircularMobileRobotPathPlanning
 
 
 def _random_world(seed, count, size):

@@ -11,11 +11,11 @@ import math
 import numpy as np
 import pytest
 
-import tangent_graph
+from diskplan.complete import tangent_graph
 from exact_checker import path_type_problems, path_violations
-from obstacle import parse_circular_obstacles
-from planning import TerminationCondition
-from shortest_path import shortest_path
+from diskplan.world.obstacles import parse_circular_obstacles
+from diskplan.planning.termination import TerminationCondition
+from diskplan.complete.shortest import shortest_path
 
 
 def _solve(r, X, Y, obstacles, start, goal, **options):

@@ -1,0 +1,263 @@
+"""The tangent graph of a small world (at most :data:`tangent_graph.SMALL_WORLD` disks), all at once.
+
+In a small world one dense pass over all pairs of circles (start and goal as radius-0
+circles) is cheaper than the lazy per-circle build with visibility pruning.
+:func:`small_world_tables` returns every free tangent segment and every free arc as flat
+per-node tables (:class:`SmallWorldTables`); :class:`tangent_graph.TangentGraph` copies the
+nodes in and, when the search opens a circle, only writes its nodes' adjacency lists.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from diskplan.complete.angle_intervals import PINCH_ANGLE, TWO_PI, AngleUnion, mod2pi
+from diskplan.geometry.index_arrays import expand_ranges
+
+__all__ = ['DENSE_LIMIT', 'SmallWorldTables', 'pairs', 'all_blocked_intervals', 'small_world_tables']
+
+
+#: largest (rows x columns) of one dense test; bigger tests are split into row chunks
+DENSE_LIMIT = 1 << 19
+#: node numbers of the start and the goal (tangent points follow from 2)
+START, GOAL = 0, 1
+
+
+@dataclass
+class SmallWorldTables:
+    """The free tangent graph of a small world as lists (nodes 2, 3, ... in order of
+    (circle, angle); entry k of each per-node list is node k + 2).
+
+    ``x, y, circle, angle, h``: the nodes' coordinates, circle, angle on it (radians,
+    [0, 2 pi)) and distance to the goal; ``start_targets, start_lengths``: the segments from
+    the start (the goal is node 1); per node: ``other`` the node its one segment leads to (-1:
+    back to the start, not an edge) and its ``length``; ``sweep`` (radians, > 0) and
+    ``arc_free`` of the arc to the next node of the circle counter-clockwise (node
+    ``next``); ``first[i] .. first[i + 1]`` the entries of circle i; ``segment_tests``:
+    candidates tested.
+    """
+
+    x: list[float]
+    y: list[float]
+    circle: list[int]
+    angle: list[float]
+    h: list[float]
+    start_targets: list[int]
+    start_lengths: list[float]
+    first: list[int]
+    other: list[int]
+    length: list[float]
+    sweep: list[float]
+    arc_free: list[bool]
+    next: list[int]
+    segment_tests: int
+
+
+_PAIR_CACHE: dict[int, tuple[np.ndarray, np.ndarray]] = {}
+
+
+def pairs(m: int) -> tuple[np.ndarray, np.ndarray]:
+    """(I, J): all pairs 0 <= I < J < m, row by row (np.triu_indices(m, 1), cached)."""
+    if m not in _PAIR_CACHE:
+        _PAIR_CACHE[m] = np.triu_indices(m, 1)
+    return _PAIR_CACHE[m]
+
+
+def all_blocked_intervals(cx: np.ndarray, cy: np.ndarray, R: np.ndarray, bounds: tuple[float, float, float, float], disks: dict[str, Any]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(lo, hi, circle) of every circle's blocked intervals (radians), as
+    :meth:`tangent_graph.TangentGraph.blocked_intervals` gives them one circle at a time.
+
+    ``cx, cy, R`` (n,): the disks of :func:`tangent_graph.prepare_disks` (``disks``);
+    ``bounds``: (xmin, xmax, ymin, ymax) of B.
+    """
+    n = len(R)
+    starts, items = disks["nb_start"], disks["nb_item"]
+    owner = np.repeat(np.arange(n), np.diff(starts))
+    Ro, Rk = R[owner], R[items]
+    dx, dy = cx[items] - cx[owner], cy[items] - cy[owner]
+    d = np.hypot(dx, dy)
+    cos_h = (Ro * Ro + d * d - Rk * Rk) / (2.0 * Ro * np.maximum(d, 1e-300))
+    centre = [np.arctan2(dy, dx)]
+    half = [np.arccos(np.clip(cos_h, -1.0, 1.0)) + np.where(cos_h <= -1.0, math.pi, 0.0)]
+    fam = [owner]
+    xmin, xmax, ymin, ymax = bounds
+    walls = disks["walls"]
+    for w, (dist, direction) in enumerate(((cx - xmin, math.pi), (xmax - cx, 0.0), (cy - ymin, -math.pi / 2), (ymax - cy, math.pi / 2))):
+        rows = np.flatnonzero(walls[:, w])
+        if rows.size:
+            c = dist[rows] / R[rows]
+            centre.append(np.full(rows.size, direction))
+            half.append(np.where(c <= -1.0, 2.0 * math.pi, np.arccos(np.clip(c, -1.0, 1.0))))
+            fam.append(rows)
+    centre_a, half_a = np.concatenate(centre), np.maximum(np.concatenate(half), PINCH_ANGLE)
+    return centre_a - half_a, centre_a + half_a, np.concatenate(fam)
+
+
+def small_world_tables(
+    cx: np.ndarray, cy: np.ndarray, R: np.ndarray, bounds: tuple[float, float, float, float], disks: dict[str, Any],
+    pinch: dict[int, list[float]], graze_sq: np.ndarray, start: tuple[float, float], goal: tuple[float, float],
+) -> SmallWorldTables:
+    """Every free tangent segment and arc of a small world, in one vectorised pass.
+
+    Args:
+        cx, cy, R: (n,) the disks of :func:`tangent_graph.prepare_disks` (``disks``);
+        bounds: (xmin, xmax, ymin, ymax) of B; pinch: circle -> directions of its contact
+        points; graze_sq: (n,) R^2 (1 + GRAZE), the squared clearance a free segment keeps;
+        start, goal: free points in B.
+
+    Start and goal join the circles as radius-0 circles n and n + 1; each pair i < j has
+    up to 4 candidate tangents (outer +-, inner +- when the disks are apart). A candidate is
+    kept when both ends are in B and on no blocked interval or contact point of their
+    circles, and it is free (|c_k - segment|^2 > graze_sq[k] in floats, run only against
+    the disks whose capsule around the centre segment c_i c_j - radius R_k + max(R_i, R_j)
+    - contains c_k: every tangent of the pair lies in the hull of D_i and D_j). Tangent
+    points become nodes 2, 3, ... in order of (circle, angle) (0 and 1: start and goal).
+    """
+    dcx, dcy, dR = cx, cy, R
+    n = len(dR)
+    (sx, sy), (gx, gy) = start, goal
+    rmax = float(dR.max()) if n else 0.0
+    cx, cy, R = np.append(dcx, (sx, gx)), np.append(dcy, (sy, gy)), np.append(dR, (0.0, 0.0))
+    I, J = pairs(n + 2)
+    P = len(I)
+    dx, dy = cx[J] - cx[I], cy[J] - cy[I]
+    d = np.hypot(dx, dy)
+    safe = np.maximum(d, 1e-300)
+    beta = np.arctan2(dy, dx)
+    Ri, Rj = R[I], R[J]
+    a_out = np.arccos(np.clip((Ri - Rj) / safe, -1.0, 1.0))
+    a_in = np.arccos(np.clip((Ri + Rj) / safe, -1.0, 1.0))
+    # Blocked intervals of every circle (for the arcs, and circles with no free point).
+    # A tangent point on a blocked interval lies in another disk (the segment test refuses
+    # it), outside B (the box test) or at a contact point (tested here). Where many disks
+    # overlap, testing the points against the blocked intervals first is cheaper: it drops
+    # most candidates before the segment test.
+    blo, bhi, bfam = all_blocked_intervals(dcx, dcy, dR, bounds, disks)
+    full = np.zeros(n, dtype=bool)
+    full[bfam[bhi - blo >= TWO_PI]] = True
+    point_union = None
+    if n and (pinch or len(disks["nb_item"]) >= n):
+        pc = [(c, a) for c, angles in pinch.items() for a in angles]
+        pa = np.array([a for _, a in pc], dtype=float)
+        plo, phi, pfam = pa - 2.0 * PINCH_ANGLE, pa + 2.0 * PINCH_ANGLE, np.array([c for c, _ in pc], dtype=np.int64)
+        if len(disks["nb_item"]) >= n:
+            plo, phi, pfam = np.concatenate((plo, blo)), np.concatenate((phi, bhi)), np.concatenate((pfam, bfam))
+        point_union = AngleUnion(flat=(plo, phi, pfam, n))
+    # valid candidates (flat index 4 p + t)
+    overlap = np.zeros((n + 2, n + 2), dtype=bool)
+    starts = disks["nb_start"]
+    overlap[np.repeat(np.arange(n), np.diff(starts)), disks["nb_item"]] = True
+    dead = np.append(full, (False, False))
+    pair_ok = ~(dead[I] | dead[J]) & (d > 0.0)
+    valid = np.empty((P, 4), dtype=bool)
+    valid[:, 0] = pair_ok
+    valid[:, 1] = pair_ok & (I < n)  # start-goal: one segment
+    valid[:, 2] = pair_ok & (J < n) & ~overlap[I, J]
+    valid[:, 3] = valid[:, 2]
+    cand = np.flatnonzero(valid.ravel())
+    tests = len(cand)
+    p, t = cand >> 2, cand & 3
+    i, j = I[p], J[p]
+    alpha = beta[p] + np.where(t & 1, 1.0, -1.0) * np.where(t < 2, a_out[p], a_in[p])
+    ux, uy = np.cos(alpha), np.sin(alpha)
+    side = np.where(t < 2, 1.0, -1.0)
+    ax, ay = cx[i] + R[i] * ux, cy[i] + R[i] * uy
+    bx, by = cx[j] + side * R[j] * ux, cy[j] + side * R[j] * uy
+    angle_j = np.arctan2(by - cy[j], bx - cx[j])
+    xmin, xmax, ymin, ymax = bounds
+    ok = (xmin <= bx) & (bx <= xmax) & (ymin <= by) & (by <= ymax) & (xmin <= ax) & (ax <= xmax) & (ymin <= ay) & (ay <= ymax)
+    circle_i, circle_j = i < n, j < n
+    if point_union is not None:
+        ok &= ~(circle_i & point_union.contains(alpha, np.where(circle_i, i, 0)))
+        ok &= ~(circle_j & point_union.contains(angle_j, np.where(circle_j, j, 0)))
+    # exact segment test against the disks in each pair's capsule
+    if n:
+        reach_p = np.maximum(Ri, Rj) + 1e-9 * (1.0 + max(bounds[1], bounds[3], rmax))
+        ex_p, ey_p = dx / safe, dy / safe
+        hit = np.zeros(len(cand), dtype=bool)
+        live = np.flatnonzero(ok)  # candidates still in, grouped by pair
+        cand_of_pair = np.searchsorted(p[live], np.arange(P + 1))
+        own_i = np.flatnonzero(I < n)
+        rows = max(1, DENSE_LIMIT // n)
+        for s in range(0, P, rows):
+            e = min(P, s + rows)
+            fx = dcx[None, :] - cx[I[s:e], None]
+            fy = dcy[None, :] - cy[I[s:e], None]
+            along = fx * ex_p[s:e, None] + fy * ey_p[s:e, None]
+            across = fx * ey_p[s:e, None] - fy * ex_p[s:e, None]
+            reach = dR[None, :] + reach_p[s:e, None]
+            near = (np.abs(across) <= reach) & (along >= -reach) & (along <= d[s:e, None] + reach)
+            # not against the pair's own disks (J >= n for a point, I >= n for start-goal)
+            rows_i = own_i[(own_i >= s) & (own_i < e)]
+            near[rows_i - s, I[rows_i]] = False
+            rows_j = rows_i[J[rows_i] < n]
+            near[rows_j - s, J[rows_j]] = False
+            flat = near.ravel().nonzero()[0]
+            pp = flat // n
+            kk = flat - pp * n
+            pp += s
+            owner, seg = expand_ranges(cand_of_pair[pp], cand_of_pair[pp + 1] - cand_of_pair[pp])
+            k = kk[owner]
+            seg = live[seg]
+            fx, fy = ax[seg] - dcx[k], ay[seg] - dcy[k]
+            ddx, ddy = bx[seg] - ax[seg], by[seg] - ay[seg]
+            len_sq = ddx * ddx + ddy * ddy
+            along = -(fx * ddx + fy * ddy) / np.where(len_sq > 0.0, len_sq, 1.0)
+            along = np.minimum(np.maximum(along, 0.0), 1.0)
+            gx_, gy_ = fx + along * ddx, fy + along * ddy
+            hit[seg[gx_ * gx_ + gy_ * gy_ <= graze_sq[k]]] = True
+        ok &= ~hit
+    return _tables(n, goal, tests, i[ok], j[ok], alpha[ok], angle_j[ok], ax[ok], ay[ok], bx[ok], by[ok], blo, bhi, bfam)
+
+
+def _tables(n, goal, tests, i, j, alpha, angle_j, ax, ay, bx, by, blo, bhi, bfam) -> SmallWorldTables:
+    """Nodes, per-node segment ends and per-circle arcs of the free segments (i, j)."""
+    a_end, b_end = np.flatnonzero(i < n), np.flatnonzero(j < n)
+    na = len(a_end)
+    end_circle = np.concatenate((i[a_end], j[b_end]))
+    end_angle = mod2pi(np.concatenate((alpha[a_end], angle_j[b_end])))
+    by_angle = np.argsort(end_angle, kind="stable")
+    order = by_angle[np.argsort(end_circle[by_angle], kind="stable")]
+    pos = np.empty(len(order), dtype=np.int64)
+    pos[order] = np.arange(2, len(order) + 2)
+    node_a = np.zeros(len(i), dtype=np.int64)  # the start-goal segment starts at START
+    node_a[a_end] = pos[:na]
+    node_b = np.where(j == n, START, GOAL)
+    node_b[b_end] = pos[na:]
+    length = np.hypot(bx - ax, by - ay)
+    end_seg = np.concatenate((a_end, b_end))
+    other = np.concatenate((node_b[a_end], node_a[b_end]))
+    other = np.where(other == START, -1, other)  # no edges back to the start
+    circle = end_circle[order]
+    ang = end_angle[order]
+    # arcs between angularly consecutive nodes of each circle (those with >= 2 nodes)
+    first = np.searchsorted(circle, np.arange(n + 1))
+    E = len(order)
+    k = np.arange(E)
+    last = first[circle + 1] - 1
+    wrap = k == last
+    nxt = np.where(wrap, first[circle], k + 1)
+    sweep = ang[nxt] - ang + np.where(wrap, TWO_PI, 0.0)
+    arc_free = first[circle + 1] - first[circle] >= 2
+    if len(blo) and E:
+        by_circle = np.argsort(bfam, kind="stable")
+        ilo, iw = mod2pi(blo[by_circle]), (bhi - blo)[by_circle]
+        istart = np.searchsorted(bfam[by_circle], np.arange(n + 1))
+        owner, q = expand_ranges(istart[circle], istart[circle + 1] - istart[circle])
+        s = ang[owner]
+        meets = (mod2pi(s - ilo[q]) <= iw[q]) | (mod2pi(ilo[q] - s) <= sweep[owner])
+        arc_free[owner[meets]] = False
+    gx, gy = goal
+    xs, ys = np.concatenate((ax[a_end], bx[b_end]))[order], np.concatenate((ay[a_end], by[b_end]))[order]
+    from_start = np.flatnonzero((j == n) | (i == n))
+    targets = np.where(i[from_start] == n, GOAL, node_a[from_start])
+    return SmallWorldTables(
+        x=xs.tolist(), y=ys.tolist(), circle=circle.tolist(), angle=ang.tolist(), h=np.hypot(xs - gx, ys - gy).tolist(),
+        start_targets=targets.tolist(), start_lengths=length[from_start].tolist(),
+        first=first.tolist(), other=other[order].tolist(), length=length[end_seg][order].tolist(),
+        sweep=sweep.tolist(), arc_free=arc_free.tolist(), next=(nxt + 2).tolist(), segment_tests=tests,
+    )

@@ -1,0 +1,689 @@
+"""The tangent graph (reduced visibility graph) of disks in a box, built lazily.
+
+C-space: the closed disks D_i (centre c_i, radius R_i = r + r_i) in the closed box
+B = [r, Xmax - r] x [r, Ymax - r]. The shortest free path (an infimum, attained in the
+closure of the free space) is made of straight segments tangent to the circles and arcs of
+the circles (B is convex, so it never bends at a wall). :class:`TangentGraph` holds:
+
+- nodes: the start, the goal and tangent points on circles (``(x, y)`` floats, rounded to
+  a few ulps of the coordinates: approximate constructions);
+- segments: tangents start/goal-circle and circle-circle (2 outer ones, and 2 inner ones
+  when the disks are apart), kept when free: farther than R_k from every other centre
+  (floats, with a relative margin of :data:`GRAZE`, so that a segment through the contact
+  point of two touching disks is refused) and with both ends in B;
+- arcs between angularly consecutive nodes of a circle that meet no blocked interval of it
+  (where another disk covers the circle or the circle leaves B; intervals where the disks
+  touch exactly - decided with :func:`geometry.within_reach` / :func:`geometry.exact_sum_sign`
+  - are widened to :data:`PINCH_ANGLE` so that no arc passes a contact point).
+
+Laziness: a circle is *opened* (its tangents to the not yet opened circles and to the
+goal are made, then its arcs) only when the search first expands a node on it; every
+segment between two circles is thus made once, by the first of them opened.
+
+Visibility pruning when a circle is opened: the tangent rays leaving circle i form two
+families (turning either way), each indexed by the angle alpha of the tangent point. A disk
+k hides an interval of alpha (its rays hit D_k within distance F_k = |c_i - c_k| + R_k of
+c_i); a candidate whose target lies farther than F_k (at least N_j = |c_i - c_j| - R_j) in a
+hidden direction is dropped without a segment test. Disks are taken in order of F, in stages
+of growing size (24, 72, 216, ...); a candidate is checked against the union of the last stage
+wholly nearer than it, and once a stage's union (plus the walls' and circle i's own blocked
+intervals) covers both families, every farther disk is hidden and the stages stop. The
+remaining candidates are tested in one vectorised call (in large worlds through the grid of
+:class:`obstacle.DiskObstacleSet`); the unions are :mod:`angle_intervals`'. Worlds of at most
+:data:`SMALL_WORLD` disks skip the hiding: there one dense pass over all pairs
+(:mod:`small_world_tangents`) builds everything when the start is expanded.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import numpy as np
+
+from diskplan.collision.disk_set import DiskObstacleSet
+from diskplan.complete.angle_intervals import HIDE_MARGIN, PINCH_ANGLE, TWO_PI, in_intervals, mod2pi, staged_hidden, staged_unions
+from diskplan.complete.small_world_tangents import DENSE_LIMIT, small_world_tables
+from diskplan.geometry.index_arrays import expand_ranges
+from diskplan.geometry.predicates import exact_sum_sign, within_reach
+
+__all__ = ['GRAZE', 'prepare_disks', 'TangentGraph']
+
+
+#: a segment counts as free when |c_k - segment|^2 > R_k^2 (1 + GRAZE) for every other disk
+GRAZE = 1e-12
+#: up to this many disks, opening a circle tests every candidate (no hiding) and the
+#: geometry of all pairs is computed once
+SMALL_WORLD = 64
+#: large worlds test segments through the grid when (segments x disks) exceeds this (the dense
+#: pass measured slower on forest_300 even at 2^15 pairs)
+DENSE_PAIRS = 0
+
+
+def prepare_disks(obstacles: np.ndarray, r: float, xmax: float, ymax: float, gap_margin: float = 0.0) -> dict[str, Any]:
+    """The C-space disks that matter, and which of them touch or overlap.
+
+    ``gap_margin`` >= 0 (a length): pairs and walls whose gap is at most this count as
+    touching (0: exact touching). A positive margin closes gaps too narrow for a polyline
+    to pass with the float margin it keeps (see :mod:`shortest_path`).
+
+    Drops disks that cannot reach B, disks centred beyond a wall that touch it (or miss B)
+    exactly (they meet B in one boundary point at most, so they do not change the infimum;
+    the float test above keeps some of them), coincident copies and
+    disks contained in others (they do not change the union). Returns a dict with arrays
+    ``cx, cy, R, ro`` (kept disks), ``source`` (their rows in ``obstacles``), the CSR overlap
+    lists ``nb_start, nb_item`` (pairs with |c_i - c_j| <= R_i + R_j, decided exactly) and
+    ``walls`` ((n, 4) bool: the disk reaches the left, right, bottom, top wall, exactly),
+    plus ``dropped`` (a count of the contained ones) and ``wall_contacts`` ((m, 4) floats
+    (px, py, nx, ny): the point P of the wall nearest a wall-dropped disk, on the wall line
+    of B's float bounds, and the wall's inward unit normal).
+    """
+    obstacles = np.asarray(obstacles, dtype=float).reshape(-1, 3)
+    xmin, xmax_b, ymin, ymax_b = r, xmax - r, r, ymax - r
+    cx, cy, ro = obstacles[:, 0], obstacles[:, 1], obstacles[:, 2]
+    R = ro + r
+    gx = np.maximum(np.maximum(xmin - cx, cx - xmax_b), 0.0)
+    gy = np.maximum(np.maximum(ymin - cy, cy - ymax_b), 0.0)
+    keep = gx * gx + gy * gy <= R * R * (1.0 + 1e-12)
+    # Only disks whose float gap to B is within rounding of R can touch B from outside (gap
+    # = R exactly); the slack is far above the few ulps of scale the gap's roundings lose.
+    slack = 1e-12 * (np.abs(cx) + np.abs(cy) + abs(xmax) + abs(ymax))
+    touching, wall_contacts = _outside_wall_contacts(cx, cy, ro, r, xmax, ymax, np.flatnonzero(keep & (gx + gy >= R - slack)))
+    keep[touching] = False
+    source = np.flatnonzero(keep)
+    cx, cy, ro, R = cx[keep], cy[keep], ro[keep], R[keep]
+    a, b = _overlap_pairs(cx, cy, ro, R, r, gap_margin)
+    dropped = 0
+    if len(a):
+        # b inside a: |c_a - c_b| <= R_a - R_b = r_a - r_b, exactly (and the mirror case).
+        # Only pairs that may nest (floats, with slack) go to the exact test.
+        dx, dy = cx[a] - cx[b], cy[a] - cy[b]
+        nest = np.flatnonzero(np.hypot(dx, dy) <= np.abs(R[a] - R[b]) + 1e-9 * (R[a] + R[b]))
+        b_in_a = np.zeros(len(a), dtype=bool)
+        a_in_b = np.zeros(len(a), dtype=bool)
+        if nest.size:
+            an, bn = a[nest], b[nest]
+            pa, pb = np.stack((cx[an], cy[an]), 1), np.stack((cx[bn], cy[bn]), 1)
+            b_in_a[nest] = within_reach(pa, pb, np.stack((ro[an], -ro[bn]), 1))
+            a_in_b[nest] = within_reach(pa, pb, np.stack((ro[bn], -ro[an]), 1))
+        same = b_in_a & a_in_b  # equal disks: keep the first
+        gone = np.zeros(len(R), dtype=bool)
+        gone[b[b_in_a & ~(same & (a > b))]] = True
+        gone[a[a_in_b & ~(same & (b > a))]] = True
+        if gone.any():
+            dropped = int(gone.sum())
+            alive = ~gone
+            remap = np.cumsum(alive) - 1
+            pair_ok = alive[a] & alive[b]
+            a, b = remap[a[pair_ok]], remap[b[pair_ok]]
+            cx, cy, ro, R, source = cx[alive], cy[alive], ro[alive], R[alive], source[alive]
+    n = len(R)
+    both_a = np.concatenate((a, b))
+    both_b = np.concatenate((b, a))
+    order = np.argsort(both_a, kind="stable")
+    nb_item = both_b[order]
+    nb_start = np.searchsorted(both_a[order], np.arange(n + 1))
+    rr, gm = np.full(n, r), np.full(n, float(gap_margin))
+    walls = np.stack(
+        (
+            exact_sum_sign(np.stack((cx, -ro, -rr, -rr, -gm), 1).reshape(-1, 5)) <= 0,
+            exact_sum_sign(np.stack((cx, ro, rr, rr, gm, np.full(n, -xmax)), 1).reshape(-1, 6)) >= 0,
+            exact_sum_sign(np.stack((cy, -ro, -rr, -rr, -gm), 1).reshape(-1, 5)) <= 0,
+            exact_sum_sign(np.stack((cy, ro, rr, rr, gm, np.full(n, -ymax)), 1).reshape(-1, 6)) >= 0,
+        ),
+        axis=1,
+    ).reshape(n, 4)
+    return dict(cx=cx, cy=cy, R=R, ro=ro, source=source, nb_start=nb_start, nb_item=nb_item, walls=walls, dropped=dropped, wall_contacts=wall_contacts)
+
+
+def _outside_wall_contacts(cx, cy, ro, r, xmax, ymax, rows: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Of the disks ``rows``, those centred beyond a wall line of B = [r, xmax - r] x
+    [r, ymax - r], level with the wall (r <= c_y <= ymax - r for the left one), that reach
+    no farther than the wall line (decided exactly: for the left wall c_x + R <= r, i.e.
+    x_o + r_o <= 0; equality: it touches the wall at P = (r, c_y)).
+
+    Such a disk meets B at P at most: paths just inside the wall pass it, so the infimum
+    does not see it, but a segment along the wall through P touches it (or, an ulp away,
+    fails the float tests). Returns (indices into cx, (m, 4) rows (px, py, nx, ny): P and
+    the wall's inward unit normal); P's coordinate across the wall is the wall's float
+    bound (xmax - r may round, as in B's bounds).
+    """
+    if rows.size == 0:
+        return rows, np.empty((0, 4))
+    x, y, o = cx[rows], cy[rows], ro[rows]
+    m = len(rows)
+    rr, X, Y = np.full(m, r), np.full(m, xmax), np.full(m, ymax)
+    # within the wall's extent: r <= c <= max - r (the lower bound r is exact in floats)
+    in_y = (y >= r) & (exact_sum_sign(np.stack((y, rr, -Y), 1)) <= 0)
+    in_x = (x >= r) & (exact_sum_sign(np.stack((x, rr, -X), 1)) <= 0)
+    found, contacts = [], []
+    for touch, extent, px, py, nx, ny in (
+        (exact_sum_sign(np.stack((x, o, rr, -rr), 1)) <= 0, in_y, np.full(m, r), y, 1.0, 0.0),  # c_x + R <= r
+        (exact_sum_sign(np.stack((x, -o, -rr, rr, -X), 1)) >= 0, in_y, np.full(m, xmax - r), y, -1.0, 0.0),  # c_x - R >= X - r
+        (exact_sum_sign(np.stack((y, o, rr, -rr), 1)) <= 0, in_x, x, np.full(m, r), 0.0, 1.0),
+        (exact_sum_sign(np.stack((y, -o, -rr, rr, -Y), 1)) >= 0, in_x, x, np.full(m, ymax - r), 0.0, -1.0),
+    ):
+        k = np.flatnonzero(touch & extent)
+        found.append(rows[k])
+        contacts.append(np.stack((px[k], py[k], np.full(k.size, nx), np.full(k.size, ny)), 1))
+    return np.concatenate(found), np.concatenate(contacts).reshape(-1, 4)
+
+
+def _overlap_pairs(cx, cy, ro, R, r, gap_margin: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
+    """Pairs (a, b), a != b, with |c_a - c_b| <= R_a + R_b + gap_margin exactly (each pair once)."""
+    n = len(R)
+    if n < 2:
+        empty = np.empty(0, dtype=np.int64)
+        return empty, empty
+    order = np.argsort(cx, kind="stable")
+    xs = cx[order]
+    window = xs + R[order] + R.max() + gap_margin
+    window = window + 1e-9 * (np.abs(window) + 1.0)
+    hi = np.searchsorted(xs, window, side="right")
+    lo = np.arange(1, n + 1)
+    owner, index = expand_ranges(lo, np.maximum(hi - lo, 0))
+    a, b = order[owner], order[index]
+    dx, dy = cx[a] - cx[b], cy[a] - cy[b]
+    reach = R[a] + R[b] + gap_margin
+    near = dx * dx + dy * dy <= reach * reach * (1.0 + 1e-9)
+    a, b = a[near], b[near]
+    if len(a) == 0:
+        return a, b
+    rr = np.full(len(a), r)
+    terms = (ro[a], ro[b], rr, rr, np.full(len(a), float(gap_margin))) if gap_margin else (ro[a], ro[b], rr, rr)
+    touching = within_reach(np.stack((cx[a], cy[a]), 1), np.stack((cx[b], cy[b]), 1), np.stack(terms, 1))
+    return a[touching], b[touching]
+
+
+class TangentGraph:
+    """The lazily built tangent graph of one world and one query (see the module docs).
+
+    Args:
+        robot_radius, xmax, ymax: the robot and the workspace [0, xmax] x [0, ymax].
+        obstacles: (n, 3) array of (x, y, r_o) (as :func:`obstacle.parse_circular_obstacles`).
+        start, goal: free positions in B (may lie on a wall).
+        gap_margin: gaps (between disks, or a disk and a wall) of at most this length count
+            as closed (:func:`prepare_disks`); 0: only exact touching.
+
+    Node 0 is the start, node 1 the goal. ``adjacency[u]`` lists ``(v, length, sweep)``:
+    ``sweep`` is None for a segment, else the signed angle (counter-clockwise positive) of
+    the arc from u to v on their circle.
+    """
+
+    START, GOAL = 0, 1
+
+    def __init__(self, robot_radius: float, xmax: float, ymax: float, obstacles: np.ndarray, start: tuple[float, float], goal: tuple[float, float], gap_margin: float = 0.0):
+        self.r = float(robot_radius)
+        self.gap_margin = float(gap_margin)
+        self.bounds = (self.r, float(xmax) - self.r, self.r, float(ymax) - self.r)
+        disks = prepare_disks(obstacles, self.r, float(xmax), float(ymax), self.gap_margin)
+        self.disks = disks
+        self.cx, self.cy, self.R = disks["cx"], disks["cy"], disks["R"]
+        self.n = len(self.R)
+        self.Rmax = float(self.R.max()) if self.n else 0.0
+        self.goal = (float(goal[0]), float(goal[1]))
+        # nodes: coordinates, circle (-1 for start/goal), angle on the circle, heuristic
+        self.x: list[float] = []
+        self.y: list[float] = []
+        self.circle: list[int] = []
+        self.angle: list[float] = []
+        self.h: list[float] = []
+        self.adjacency: list[list[tuple[int, float, float | None]]] = []
+        self._add_nodes([start[0], goal[0]], [start[1], goal[1]], [-1, -1], [0.0, 0.0])
+        self.opened = np.zeros(self.n, dtype=bool)
+        self._open_flags = [False] * self.n  # the same, for cheap tests per expansion
+        self._R_list = self.R.tolist()
+        self.circle_nodes: dict[int, list[int]] = {}
+        self.segments: list[tuple[int, int]] = []
+        self.arcs: list[tuple[int, float, float]] = []  # (circle, start angle, sweep)
+        self.start_expanded = False
+        self.circles_opened = 0
+        self.segment_tests = 0
+        self._pinch = self._pinch_angles()
+        self._rows = None
+        self._graze_sq = self.R**2 * (1.0 + GRAZE)
+        # the grid of DiskObstacleSet finds the disks near each segment in large worlds
+        self._grid_set = DiskObstacleSet(np.stack((self.cx, self.cy), 1), self.R, ((self.bounds[0], self.bounds[1]), (self.bounds[2], self.bounds[3]))) if self.n > SMALL_WORLD else None
+
+    # ----------------------------------------------------------------- nodes
+    def _add_nodes(self, xs, ys, circles, angles) -> int:
+        first = len(self.x)
+        gx, gy = self.goal
+        self.x.extend(xs)
+        self.y.extend(ys)
+        self.circle.extend(circles)
+        self.angle.extend(angles)
+        self.h.extend(math.hypot(x - gx, y - gy) for x, y in zip(xs, ys))
+        self.adjacency.extend([] for _ in xs)
+        return first
+
+    def __len__(self) -> int:
+        return len(self.x)
+
+    # The graph interface of graph.Graph, for code that handles every planner's G alike.
+    def num_vertices(self) -> int:
+        """Nodes built: start, goal and tangent points."""
+        return len(self.x)
+
+    def num_edges(self) -> int:
+        """Tangent segments and arcs built."""
+        return len(self.segments) + len(self.arcs)
+
+    @property
+    def vertices(self) -> np.ndarray:
+        """Node positions, shape (num_vertices(), 2) (a copy)."""
+        return np.column_stack((self.x, self.y)) if self.x else np.empty((0, 2))
+
+    def _pinch_angles(self) -> dict[int, list[float]]:
+        """Directions (from its centre) where a circle touches another disk or a wall
+        (tangency within rounding): tangent points there are no nodes."""
+        out: dict[int, list[float]] = {}
+        starts, items = self.disks["nb_start"], self.disks["nb_item"]
+        owner = np.repeat(np.arange(self.n), np.diff(starts))
+        if len(items):
+            dx, dy = self.cx[items] - self.cx[owner], self.cy[items] - self.cy[owner]
+            d = np.hypot(dx, dy)
+            gap = d - self.R[owner] - self.R[items]
+            for k in np.flatnonzero(gap >= -1e-9 * (self.R[owner] + self.R[items])).tolist():
+                out.setdefault(int(owner[k]), []).append(math.atan2(dy[k], dx[k]))
+        xmin, xmax, ymin, ymax = self.bounds
+        for wall, (dist, direction) in enumerate(((self.cx - xmin, math.pi), (xmax - self.cx, 0.0), (self.cy - ymin, -math.pi / 2), (ymax - self.cy, math.pi / 2))):
+            close = self.disks["walls"][:, wall] & (dist >= self.R * (1.0 - 1e-9))
+            for i in np.flatnonzero(close).tolist():
+                out.setdefault(i, []).append(direction)
+        return out
+
+    def blocked_intervals(self, i: int) -> tuple[np.ndarray, np.ndarray]:
+        """Closed angle intervals (lo, hi) of circle i covered by another disk or outside B.
+
+        Each is at least 2 * PINCH_ANGLE wide. A circle inside another disk or wholly
+        outside B gets one interval covering everything.
+        """
+        ci_x, ci_y, Ri = float(self.cx[i]), float(self.cy[i]), float(self.R[i])
+        s, e = self.disks["nb_start"][i], self.disks["nb_start"][i + 1]
+        k = self.disks["nb_item"][s:e]
+        centre, half = [], []
+        if len(k):
+            dx, dy = self.cx[k] - ci_x, self.cy[k] - ci_y
+            d = np.hypot(dx, dy)
+            cos_h = (Ri * Ri + d * d - self.R[k] ** 2) / (2.0 * Ri * np.maximum(d, 1e-300))
+            centre.append(np.arctan2(dy, dx))
+            half.append(np.arccos(np.clip(cos_h, -1.0, 1.0)) + np.where(cos_h <= -1.0, math.pi, 0.0))
+        xmin, xmax, ymin, ymax = self.bounds
+        walls = self.disks["walls"][i]
+        for reaches, dist, direction in zip(walls, (ci_x - xmin, xmax - ci_x, ci_y - ymin, ymax - ci_y), (math.pi, 0.0, -math.pi / 2, math.pi / 2)):
+            if reaches:
+                c = dist / Ri
+                centre.append(np.array([direction]))
+                half.append(np.array([math.pi * 2 if c <= -1.0 else math.acos(min(max(c, -1.0), 1.0))]))
+        if not centre:
+            return np.empty(0), np.empty(0)
+        centre_a, half_a = np.concatenate(centre), np.maximum(np.concatenate(half), PINCH_ANGLE)
+        return centre_a - half_a, centre_a + half_a
+
+    # -------------------------------------------------------------- expansion
+    def expand(self, u: int) -> None:
+        """Make everything the search needs before relaxing node u's edges."""
+        if u == self.START:
+            if not self.start_expanded:
+                self.start_expanded = True
+                if self.n <= SMALL_WORLD:
+                    self._build_small_world()
+                else:
+                    self._expand_start()
+            return
+        i = self.circle[u]
+        if i >= 0 and not self._open_flags[i]:
+            if self.n <= SMALL_WORLD:
+                self._open_small(i)
+            else:
+                self._open_circle(i)
+
+    def _hider_order(self, px: float, py: float, exclude: int):
+        """Offsets, distances, N = d - R, F = d + R from point p to every disk (inf for
+        ``exclude``), and the disks in order of F."""
+        dx, dy = self.cx - px, self.cy - py
+        d = np.hypot(dx, dy)
+        N, F = d - self.R, d + self.R
+        if exclude >= 0:
+            N[exclude] = np.inf
+            F[exclude] = np.inf
+        order = np.argsort(F, kind="stable")
+        return dx, dy, d, N, F, order
+
+    def _wall_exit_intervals(self, px: float, py: float, D: float, shift: float) -> tuple[list[float], list[float]]:
+        """Angles psi - shift for which the point p + D (cos psi, sin psi) lies outside B."""
+        xmin, xmax, ymin, ymax = self.bounds
+        lo, hi = [], []
+        for dist, direction in ((px - xmin, math.pi), (xmax - px, 0.0), (py - ymin, -math.pi / 2), (ymax - py, math.pi / 2)):
+            a = dist / D
+            if a >= 1.0:
+                continue
+            w = math.pi if a <= -1.0 else math.acos(a)
+            lo.append(direction - shift - w + HIDE_MARGIN)
+            hi.append(direction - shift + w - HIDE_MARGIN)
+        return lo, hi
+
+    def _expand_start(self) -> None:
+        """Tangents from the start to every visible circle, and the direct start-goal segment."""
+        qx, qy = self.x[0], self.y[0]
+        gx, gy = self.goal
+        self._test_and_add_point_segments(qx, qy, np.array([gx]), np.array([gy]), np.array([-1]), np.array([0.0]))
+        if self.n == 0:
+            return
+        dx, dy, d, N, F, order = self._hider_order(qx, qy, -1)
+        beta = np.arctan2(dy, dx)
+        half = np.arcsin(np.clip(self.R / np.maximum(d, 1e-300), 0.0, 1.0))
+
+        def intervals(hiders, D):
+            wl, wh = self._wall_exit_intervals(qx, qy, D, 0.0)
+            lo = np.concatenate((beta[hiders] - half[hiders] + HIDE_MARGIN, wl))
+            hi = np.concatenate((beta[hiders] + half[hiders] - HIDE_MARGIN, wh))
+            return [(lo, hi)]
+
+        Ds, unions = staged_unions(order, F, self.n, intervals)
+        D = Ds[-1] if Ds and unions[-1].covers else math.inf
+        targets = np.flatnonzero(N <= D)
+        if targets.size == 0:
+            return
+        # Tangent points on circle j: angle gamma +- acos(R_j / d_j), gamma = direction c_j -> q.
+        gamma = np.arctan2(-dy[targets], -dx[targets])
+        acos_t = np.arccos(np.clip(self.R[targets] / d[targets], -1.0, 1.0))
+        j = np.concatenate((targets, targets))
+        ang = np.concatenate((gamma + acos_t, gamma - acos_t))
+        tx = self.cx[j] + self.R[j] * np.cos(ang)
+        ty = self.cy[j] + self.R[j] * np.sin(ang)
+        ray = np.arctan2(ty - qy, tx - qx)
+        keep = ~staged_hidden(ray, N[j], np.zeros(len(j), dtype=np.int64), Ds, unions)
+        self._test_and_add_point_segments(qx, qy, tx[keep], ty[keep], j[keep], ang[keep])
+
+    def _free_segments(self, ax, ay, bx, by, own_a, own_b) -> np.ndarray:
+        """(K,) bool: segment a-b is free of every disk but its own (-1: none), ends in B.
+
+        Free: |c_k - segment|^2 > R_k^2 (1 + GRAZE) for every other disk k. Small worlds
+        test every disk near the segments' source in one dense pass; large ones the disks of
+        the grid cells each segment crosses.
+        """
+        xmin, xmax, ymin, ymax = self.bounds
+        ok = (xmin <= bx) & (bx <= xmax) & (ymin <= by) & (by <= ymax) & (xmin <= ax) & (ax <= xmax) & (ymin <= ay) & (ay <= ymax)
+        self.segment_tests += len(ax)
+        if self.n == 0 or not ok.any():
+            return ok
+        if self.n > SMALL_WORLD and len(ax) * self.n > DENSE_PAIRS:
+            rows = np.flatnonzero(ok)
+            pairs = self._grid_set.near_segments(np.stack((ax[rows], ay[rows]), 1), np.stack((bx[rows], by[rows]), 1))
+            if pairs is not None:
+                seg, disk = pairs
+                disk = self._grid_set.source_index[disk]
+                seg = rows[seg]
+                fx, fy = ax[seg] - self.cx[disk], ay[seg] - self.cy[disk]
+                ddx, ddy = bx[seg] - ax[seg], by[seg] - ay[seg]
+                len_sq = ddx * ddx + ddy * ddy
+                t = -(fx * ddx + fy * ddy) / np.where(len_sq > 0.0, len_sq, 1.0)
+                t = np.minimum(np.maximum(t, 0.0), 1.0)
+                ex, ey = fx + t * ddx, fy + t * ddy
+                hit = (ex * ex + ey * ey <= self._graze_sq[disk]) & (disk != own_a[seg]) & (disk != own_b[seg])
+                ok[seg[hit]] = False
+                return ok
+        near = np.arange(self.n)
+        kx, ky, kr2 = self.cx, self.cy, self._graze_sq
+        rows = max(1, DENSE_LIMIT // near.size)
+        for s in range(0, len(ax), rows):
+            sl = slice(s, s + rows)
+            fx = ax[sl, None] - kx[None, :]
+            fy = ay[sl, None] - ky[None, :]
+            ddx = (bx[sl] - ax[sl])[:, None]
+            ddy = (by[sl] - ay[sl])[:, None]
+            len_sq = ddx * ddx + ddy * ddy
+            t = -(fx * ddx + fy * ddy) / np.where(len_sq > 0.0, len_sq, 1.0)
+            t = np.minimum(np.maximum(t, 0.0), 1.0)
+            ex = fx + t * ddx
+            ey = fy + t * ddy
+            clear = ex * ex + ey * ey - kr2[None, :]
+            own = (near[None, :] == own_a[sl, None]) | (near[None, :] == own_b[sl, None])
+            clear = np.where(own, np.inf, clear)
+            ok[sl] &= (clear > 0.0).all(axis=1)
+        return ok
+
+    def _not_pinched(self, circles: np.ndarray, angles: np.ndarray) -> np.ndarray:
+        """(K,) bool: False where a tangent point lies within PINCH_ANGLE of a contact point."""
+        ok = np.ones(len(circles), dtype=bool)
+        if not self._pinch:
+            return ok
+        for k in range(len(circles)):
+            pinches = self._pinch.get(int(circles[k]))
+            if pinches:
+                for p in pinches:
+                    if abs((angles[k] - p + math.pi) % TWO_PI - math.pi) <= 2.0 * PINCH_ANGLE:
+                        ok[k] = False
+        return ok
+
+    def _test_and_add_point_segments(self, qx, qy, tx, ty, j, ang) -> None:
+        """Segments start -> (tx, ty) on circles j (-1: the goal), tested, added when free."""
+        if len(tx) == 0:
+            return
+        m = len(tx)
+        ok = self._free_segments(np.full(m, qx), np.full(m, qy), tx, ty, np.full(m, -1), j)
+        ok &= self._not_pinched(j, ang)
+        for k in np.flatnonzero(ok).tolist():
+            jk = int(j[k])
+            if jk < 0:
+                v = self.GOAL
+            else:
+                v = self._add_nodes([float(tx[k])], [float(ty[k])], [jk], [float(ang[k])])
+                self.circle_nodes.setdefault(jk, []).append(v)
+            length = math.hypot(float(tx[k]) - qx, float(ty[k]) - qy)
+            self.adjacency[self.START].append((v, length, None))
+            self.segments.append((self.START, v))
+
+    def _row(self, i: int):
+        """For circle i against every disk k: direction beta to c_k, the outer and inner
+        tangent angles, the far / near sides of the hidden intervals, N_k and F_k (N_i = F_i
+        = inf). Small worlds compute all rows at once, the first time."""
+        if self.n <= SMALL_WORLD:
+            if self._rows is None:
+                self._rows = self._rows_of(np.arange(self.n))
+            return tuple(a[i] for a in self._rows)
+        return tuple(a[0] for a in self._rows_of(np.array([i])))
+
+    def _rows_of(self, rows: np.ndarray):
+        Ri = self.R[rows, None]
+        dx = self.cx[None, :] - self.cx[rows, None]
+        dy = self.cy[None, :] - self.cy[rows, None]
+        d = np.hypot(dx, dy)
+        safe = np.maximum(d, 1e-300)
+        beta = np.arctan2(dy, dx)
+        a_out = np.arccos(np.clip((Ri - self.R) / safe, -1.0, 1.0))
+        a_in = np.arccos(np.clip((Ri + self.R) / safe, -1.0, 1.0))
+        overlap = d < Ri + self.R
+        h = np.arccos(np.clip((Ri * Ri + d * d - self.R**2) / (2.0 * Ri * safe), -1.0, 1.0))
+        far_side = np.where(overlap, np.maximum(a_out, h), a_out)
+        near_side = np.where(overlap, -h, a_in)
+        N, F = d - self.R, d + self.R
+        N[np.arange(len(rows)), rows] = np.inf
+        F[np.arange(len(rows)), rows] = np.inf
+        return beta, a_out, a_in, far_side, near_side, N, F
+
+    def _open_circle(self, i: int) -> None:
+        """Tangents of circle i to the unopened circles and the goal, then its arcs."""
+        self.opened[i] = True
+        self._open_flags[i] = True
+        self.circles_opened += 1
+        ci_x, ci_y, Ri = float(self.cx[i]), float(self.cy[i]), float(self.R[i])
+        own_lo, own_hi = self.blocked_intervals(i)
+        if own_lo.size and (own_hi - own_lo).max() >= TWO_PI:
+            return  # no free point on this circle
+        beta, a_out, a_in, far_side, near_side, N, F = self._row(i)
+        others = self.n - 1
+        if self.n <= SMALL_WORLD:
+            Ds, unions, D = [], [], math.inf  # every candidate goes to the segment test
+        else:
+            order = np.argsort(F, kind="stable")
+            lo_plus, hi_plus = beta - far_side + HIDE_MARGIN, beta - near_side - HIDE_MARGIN
+            lo_minus, hi_minus = beta + near_side + HIDE_MARGIN, beta + far_side - HIDE_MARGIN
+
+            def intervals(hiders, D):
+                phi = math.atan2(math.sqrt(max(D * D - Ri * Ri, 0.0)), Ri)
+                out = []
+                for sign, lo, hi in ((1.0, lo_plus, hi_plus), (-1.0, lo_minus, hi_minus)):
+                    wl, wh = self._wall_exit_intervals(ci_x, ci_y, D, sign * phi)
+                    out.append((np.concatenate((lo[hiders], wl, own_lo)), np.concatenate((hi[hiders], wh, own_hi))))
+                return out
+
+            Ds, unions = staged_unions(order, F, others, intervals)
+            D = Ds[-1] if Ds and unions[-1].covers else math.inf
+        candidates = np.flatnonzero((N <= D) & ~self.opened)
+        candidates = candidates[candidates != i]
+        # Outer tangents of every candidate, inner ones of those apart from circle i (exact).
+        s, e = self.disks["nb_start"][i], self.disks["nb_start"][i + 1]
+        apart = np.ones(self.n, dtype=bool)
+        apart[self.disks["nb_item"][s:e]] = False
+        inner = candidates[apart[candidates]]
+        j = np.concatenate((candidates, candidates, inner, inner, [-1, -1]))
+        gx, gy = self.goal
+        gd = math.hypot(gx - ci_x, gy - ci_y)
+        gb = math.atan2(gy - ci_y, gx - ci_x)
+        ga = math.acos(min(1.0, Ri / gd)) if gd > 0 else 0.0
+        nc, ni = len(candidates), len(inner)
+        # alpha (tangent point angle on i) and family sign (+1: alpha = beta - A)
+        alpha = np.concatenate((beta[candidates] - a_out[candidates], beta[candidates] + a_out[candidates], beta[inner] - a_in[inner], beta[inner] + a_in[inner], [gb - ga, gb + ga]))
+        family = np.concatenate((np.ones(nc), -np.ones(nc), np.ones(ni), -np.ones(ni), [1.0, -1.0]))
+        outer_kind = np.concatenate((np.ones(2 * nc, dtype=bool), np.zeros(2 * ni + 2, dtype=bool)))
+        target_near = np.concatenate((N[candidates], N[candidates], N[inner], N[inner], [gd, gd]))
+        # hidden by the disks wholly nearer than the target (family 0: +, 1: -)
+        keep = ~in_intervals(alpha, own_lo, own_hi)
+        if Ds:
+            keep &= ~staged_hidden(alpha, target_near, (family < 0).astype(np.int64), Ds, unions)
+        if gd <= Ri:
+            keep[-2:] = False
+        j, alpha, outer_kind = j[keep], alpha[keep], outer_kind[keep]
+        ux, uy = np.cos(alpha), np.sin(alpha)
+        ax = ci_x + Ri * ux
+        ay = ci_y + Ri * uy
+        jj = np.maximum(j, 0)
+        Rj = np.where(j >= 0, self.R[jj], 0.0)
+        side = np.where(outer_kind, 1.0, -1.0)
+        bx = np.where(j >= 0, self.cx[jj] + side * Rj * ux, gx)
+        by = np.where(j >= 0, self.cy[jj] + side * Rj * uy, gy)
+        ok = self._free_segments(ax, ay, bx, by, np.full(len(j), i), j)
+        ok &= self._not_pinched(np.full(len(j), i), alpha)
+        angle_j = np.arctan2(by - self.cy[jj], bx - self.cx[jj])
+        ok &= np.where(j >= 0, self._not_pinched(jj, angle_j), True)
+        mine = self.circle_nodes.setdefault(i, [])
+        idx = np.flatnonzero(ok)
+        if idx.size:
+            ax_l, ay_l, bx_l, by_l = ax[idx].tolist(), ay[idx].tolist(), bx[idx].tolist(), by[idx].tolist()
+            al_l, aj_l, j_l = alpha[idx].tolist(), angle_j[idx].tolist(), j[idx].tolist()
+            first = self._add_nodes(ax_l, ay_l, [i] * len(idx), al_l)
+            for k in range(len(idx)):
+                u = first + k
+                mine.append(u)
+                jk = j_l[k]
+                if jk < 0:
+                    v = self.GOAL
+                else:
+                    v = self._add_nodes([bx_l[k]], [by_l[k]], [jk], [aj_l[k]])
+                    self.circle_nodes.setdefault(jk, []).append(v)
+                    self.adjacency[v].append((u, math.hypot(bx_l[k] - ax_l[k], by_l[k] - ay_l[k]), None))
+                self.adjacency[u].append((v, math.hypot(bx_l[k] - ax_l[k], by_l[k] - ay_l[k]), None))
+                self.segments.append((u, v))
+        self._make_arcs(i, own_lo, own_hi)
+
+    def _make_arcs(self, i: int, own_lo: np.ndarray, own_hi: np.ndarray) -> None:
+        """Arcs between angularly consecutive nodes of circle i that meet no blocked interval."""
+        nodes = self.circle_nodes.get(i, [])
+        if len(nodes) < 2:
+            return
+        Ri = float(self.R[i])
+        ang = np.mod(np.array([self.angle[u] for u in nodes]), TWO_PI)
+        order = np.argsort(ang, kind="stable")
+        ang = ang[order]
+        start = ang
+        end = np.append(ang[1:], ang[0] + TWO_PI)
+        if own_lo.size:
+            width = own_hi - own_lo
+            lo = mod2pi(own_lo)
+            # An arc (s, e) meets [lo, hi] iff s lies in it or it starts inside (s, e] (mod 2 pi).
+            s_in = mod2pi(start[:, None] - lo[None, :]) <= width[None, :]
+            starts_inside = mod2pi(lo[None, :] - start[:, None]) <= (end - start)[:, None]
+            free = ~(s_in | starts_inside).any(axis=1)
+        else:
+            free = np.ones(len(start), dtype=bool)
+        ids = [nodes[k] for k in order.tolist()]
+        for k in np.flatnonzero(free).tolist():
+            u, v = ids[k], ids[(k + 1) % len(ids)]
+            sweep = float(end[k] - start[k])
+            self.adjacency[u].append((v, Ri * sweep, sweep))
+            self.adjacency[v].append((u, Ri * sweep, -sweep))
+            self.arcs.append((i, float(start[k]), sweep))
+
+    # ------------------------------------------------------- small worlds
+    def _build_small_world(self) -> None:
+        """Worlds of at most SMALL_WORLD disks: every free segment and arc in one vectorised
+        pass (:func:`small_world_tangents.small_world_tables`); tangent points become nodes
+        2, 3, ... in order of (circle, angle), and opening a circle then only writes its
+        nodes' adjacency lists from the tables."""
+        tables = small_world_tables(self.cx, self.cy, self.R, self.bounds, self.disks, self._pinch, self._graze_sq, (self.x[0], self.y[0]), self.goal)
+        self.segment_tests += tables.segment_tests
+        # in place: the search holds these lists
+        self.x.extend(tables.x)
+        self.y.extend(tables.y)
+        self.circle.extend(tables.circle)
+        self.angle.extend(tables.angle)
+        self.h.extend(tables.h)
+        self.adjacency.extend([None] * len(tables.x))
+        self.adjacency[self.START] = [(v, w, None) for v, w in zip(tables.start_targets, tables.start_lengths)]
+        self.segments.extend((self.START, v) for v in tables.start_targets)
+        self._t_first = tables.first
+        self._t_other = tables.other
+        self._t_length = tables.length
+        self._t_sweep = tables.sweep
+        self._t_arc_free = tables.arc_free
+        self._t_next = tables.next
+
+    def _open_small(self, i: int) -> None:
+        """Circle i of a small world: its nodes' segment edges and its arcs, from the tables."""
+        self._open_flags[i] = True
+        self.opened[i] = True
+        self.circles_opened += 1
+        lo, hi = self._t_first[i], self._t_first[i + 1]
+        adj, other, length, circle, opened = self.adjacency, self._t_other, self._t_length, self.circle, self._open_flags
+        segments = self.segments
+        for k in range(lo, hi):
+            v = other[k]
+            if v < 0:
+                adj[k + 2] = []
+                continue
+            adj[k + 2] = [(v, length[k], None)]
+            if v == self.GOAL or not opened[circle[v]]:
+                segments.append((k + 2, v))
+        Ri = self._R_list[i]
+        free, sweep, nxt, angle = self._t_arc_free, self._t_sweep, self._t_next, self.angle
+        for k in range(lo, hi):
+            if free[k]:
+                sw = sweep[k]
+                u, v = k + 2, nxt[k]
+                adj[u].append((v, Ri * sw, sw))
+                adj[v].append((u, Ri * sw, -sw))
+                self.arcs.append((i, angle[u], sw))
+
+    # ---------------------------------------------------------------- drawing
+    def draw(self, ax: Any, color: str = "0.6", linewidth: float = 0.5, alpha: float = 1.0, zorder: float = 1.0, label: str | None = None, edge_color: str | None = None, **_: Any) -> None:
+        """Draw the segments (one LineCollection), the arcs (another, dotted) and the nodes.
+
+        Takes :meth:`graph.Graph.draw`'s keywords too (``edge_color`` for ``color``,
+        ``label`` on the segments); others are ignored."""
+        from matplotlib.collections import LineCollection
+
+        color = edge_color or color
+        if self.segments:
+            seg = [((self.x[u], self.y[u]), (self.x[v], self.y[v])) for u, v in self.segments]
+            ax.add_collection(LineCollection(seg, colors=color, linewidths=linewidth, alpha=alpha, zorder=zorder, label=label))
+        if self.arcs:
+            lines = []
+            for i, a0, sweep in self.arcs:
+                t = a0 + np.linspace(0.0, sweep, max(2, int(abs(sweep) * 16) + 2))
+                lines.append(np.stack((self.cx[i] + self.R[i] * np.cos(t), self.cy[i] + self.R[i] * np.sin(t)), 1))
+            ax.add_collection(LineCollection(lines, colors=color, linewidths=linewidth, alpha=alpha, zorder=zorder, linestyles="dotted"))
+        ax.scatter(self.x, self.y, s=3, c=color, alpha=alpha, zorder=zorder, linewidths=0)
+        ax.autoscale_view()
