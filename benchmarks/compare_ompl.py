@@ -88,7 +88,8 @@ import statistics
 import sys
 import time
 from dataclasses import asdict, dataclass, field
-from typing import Any, Callable, Sequence
+from typing import Any
+from collections.abc import Callable, Sequence
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
@@ -418,7 +419,7 @@ def replay(args: argparse.Namespace) -> int:
     try:
         worlds = load_worlds(saved.get("world_files", old["worlds"]))
     except ValueError as error:
-        raise SystemExit(f"error: {error}")
+        raise SystemExit(f"error: {error}") from None
     rows = list(dict.fromkeys(r.row for r in records))
     table = report(records, worlds, rows, saved.get("optima", {}), decisions, float(old["time_limit"]),
                    float(old.get("anchor_time", 1.0)), saved.get("notes", {}), args.markdown)
@@ -442,7 +443,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         worlds = load_worlds(args.worlds)
     except ValueError as error:
-        raise SystemExit(f"error: {error}")
+        raise SystemExit(f"error: {error}") from None
     notes: dict[str, str] = {}
     pairs, missing = supported_pairs([p for p in args.planners if p in PAIRS])
     for name, why in missing.items():

@@ -24,7 +24,8 @@ Run ``python benchmarks/exact_check.py`` for a self-check on hand-made cases.
 from __future__ import annotations
 
 from fractions import Fraction
-from typing import Any, Sequence
+from typing import Any
+from collections.abc import Sequence
 
 import numpy as np
 

@@ -46,7 +46,8 @@ import statistics
 import sys
 import time
 import tracemalloc
-from typing import Any, Sequence
+from typing import Any
+from collections.abc import Sequence
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)

@@ -10,7 +10,8 @@ from __future__ import annotations
 import math
 import os
 import statistics
-from typing import Any, Callable, Sequence
+from typing import Any
+from collections.abc import Callable, Sequence
 
 __all__ = [
     "summarize", "format_table", "render", "plot_ratios", "LIMIT_SLACK",

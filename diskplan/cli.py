@@ -19,7 +19,8 @@ from __future__ import annotations
 import argparse
 import os
 import sys
-from typing import Any, NoReturn, Sequence
+from typing import Any, NoReturn
+from collections.abc import Sequence
 
 from diskplan.drawing.animation import check_animation_target, write_plan_animation
 from diskplan.drawing.cspace import draw_plan

@@ -10,7 +10,6 @@ formulas in floats (its random worlds have no tangencies).
 from __future__ import annotations
 
 import itertools
-import math
 from collections import deque
 from fractions import Fraction
 

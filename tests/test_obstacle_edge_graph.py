@@ -344,9 +344,9 @@ def _check_swath_answer(G, q, answer, tol=0.0):
     """``answer`` (a SwathNearest) is the nearest point of G's swath to q (brute force)."""
     ea, eb = G.edge_origins.copy(), G.edge_destinations.copy()
     if G.num_edges():
-        dists, points = _own_nearest_on_segments(q, ea, eb)
+        dists, _points = _own_nearest_on_segments(q, ea, eb)
     else:
-        dists, points = np.empty(0), np.empty((0, 2))
+        dists, _points = np.empty(0), np.empty((0, 2))
     V = G.vertices
     vd = np.hypot(*(V - np.asarray(q, dtype=float)).T)
     best = min(dists.min() if len(dists) else math.inf, vd.min() if len(vd) else math.inf)

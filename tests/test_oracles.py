@@ -14,7 +14,6 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from complete_worlds import chain_world, dyadic_world, random_world
-from exact_checker import path_violations
 from oracles import (
     _Components,
     brute_force_shortest_length,

@@ -257,7 +257,7 @@ def chain_covers_wall(wall, robot_radius, ymax) -> bool:
         return False
     if not (wall[0][1] <= robot_radius and wall[-1][1] >= ymax - robot_radius):
         return False
-    for (x1, y1, r1), (x2, y2, r2) in zip(wall, wall[1:]):
+    for (_x1, y1, r1), (_x2, y2, r2) in zip(wall, wall[1:]):
         # On the line, disk k covers [y_k - R_k, y_k + R_k]: consecutive intervals must overlap.
         if not y2 - y1 < (r1 + robot_radius) + (r2 + robot_radius):
             return False

@@ -8,7 +8,7 @@ the exact one for a disk robot among disk obstacles. :func:`stopping_parameters`
 
 from __future__ import annotations
 
-from typing import Sequence
+from collections.abc import Sequence
 
 import numpy as np
 import numpy.random  # noqa: F401  (numpy imports it lazily: pay that at import, not in plan())

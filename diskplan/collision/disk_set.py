@@ -8,7 +8,7 @@ many obstacles, a uniform grid limits each segment query to the obstacles near i
 from __future__ import annotations
 
 import math
-from typing import Sequence
+from collections.abc import Sequence
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -71,7 +71,7 @@ class DiskObstacleSet:
     @classmethod
     def from_obstacles(
         cls, obstacles: np.ndarray, robot_radius: float, xmax: float, ymax: float, padding: float = 0.0
-    ) -> "DiskObstacleSet":
+    ) -> DiskObstacleSet:
         """The C-space obstacle set of a robot of ``robot_radius`` in [0, xmax] x [0, ymax].
 
         ``obstacles`` is an (n, 3) array of workspace disks (x, y, r), as returned by

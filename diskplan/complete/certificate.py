@@ -9,7 +9,8 @@ such a chain is :class:`barrier.ContactGraph`.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any, Sequence
+from typing import Any
+from collections.abc import Sequence
 
 import numpy as np
 

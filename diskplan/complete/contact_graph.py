@@ -22,7 +22,8 @@ is used, which the exact side test keeps correct.
 from __future__ import annotations
 
 import math
-from typing import Any, Sequence
+from typing import Any
+from collections.abc import Sequence
 
 import numpy as np
 

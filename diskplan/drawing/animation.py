@@ -20,7 +20,8 @@ import math
 import os
 from collections import deque
 from dataclasses import dataclass
-from typing import Any, Callable, Sequence, TextIO
+from typing import Any, TextIO
+from collections.abc import Callable, Sequence
 
 import numpy as np
 

@@ -8,7 +8,8 @@ the complete figure of a planning result (:func:`draw_plan`).
 from __future__ import annotations
 
 import math
-from typing import Any, Sequence
+from typing import Any
+from collections.abc import Sequence
 
 import numpy as np
 

@@ -9,7 +9,7 @@ it: the planners test whole segments analytically (see :mod:`obstacle`).
 from __future__ import annotations
 
 import math
-from typing import Sequence
+from collections.abc import Sequence
 
 import numpy as np
 
@@ -63,7 +63,7 @@ class Edge:
         """The point of the edge nearest to ``state`` and its parameter t in [0, 1]."""
         raise NotImplementedError
 
-    def split(self, t: float) -> tuple["Edge", "Edge"]:
+    def split(self, t: float) -> tuple[Edge, Edge]:
         """Two edges, origin to the point at t and that point to the destination."""
         raise NotImplementedError
 
@@ -94,7 +94,7 @@ class EdgeStraight(Edge):
         """The state at parameter t in [0, 1]: s1 + t (s2 - s1)."""
         return self.s1 + t * (self.s2 - self.s1)
 
-    def split(self, t: float) -> tuple["EdgeStraight", "EdgeStraight"]:
+    def split(self, t: float) -> tuple[EdgeStraight, EdgeStraight]:
         middle = self.point_at(t)
         return EdgeStraight(self.s1, middle, self.step_size), EdgeStraight(middle, self.s2, self.step_size)
 

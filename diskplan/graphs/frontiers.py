@@ -9,7 +9,7 @@ from __future__ import annotations
 import heapq
 import itertools
 from collections import deque
-from typing import Callable, Hashable
+from collections.abc import Callable, Hashable
 
 __all__ = ['Frontier', 'QueueBFS', 'QueueDFS', 'QueueAstar', 'get_frontier']
 

@@ -16,7 +16,8 @@ one file keeps in one place; the nearest-edge index, a job of its own, is in
 from __future__ import annotations
 
 import math
-from typing import Any, Sequence
+from typing import Any
+from collections.abc import Sequence
 
 import numpy as np
 

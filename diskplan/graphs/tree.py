@@ -6,7 +6,8 @@ vertex's parent and the slot of the edge to it, so paths are followed without a 
 
 from __future__ import annotations
 
-from typing import Any, Sequence
+from typing import Any
+from collections.abc import Sequence
 
 import numpy as np
 

@@ -11,7 +11,8 @@ matplotlib is imported only inside these functions.
 
 from __future__ import annotations
 
-from typing import Any, Callable, Sequence
+from typing import Any
+from collections.abc import Callable, Sequence
 
 import numpy as np
 

@@ -39,7 +39,8 @@ import math
 import time
 from dataclasses import dataclass
 from decimal import Decimal
-from typing import Any, Sequence
+from typing import Any
+from collections.abc import Sequence
 
 import numpy as np
 
@@ -503,7 +504,7 @@ class TwoRobotGridPlanning:
                 base = t1 * cells
                 second = second_no_wait if a1 == _WAIT else second_all
                 if codes is None:
-                    for a2, t2 in second:
+                    for _a2, t2 in second:
                         insert(base + t2, s, cost)
                     continue
                 row = a1 * 5

@@ -7,7 +7,8 @@ Edge creators and distance computators keep the course's interface (``make_edge`
 
 from __future__ import annotations
 
-from typing import Any, Sequence
+from typing import Any
+from collections.abc import Sequence
 
 import numpy as np
 import numpy.random  # noqa: F401  (numpy imports it lazily: pay that at import, not in plan())

@@ -11,7 +11,7 @@ every motion is decided by the collision checker's exact stopping parameter.
 from __future__ import annotations
 
 import math
-from typing import Sequence
+from collections.abc import Sequence
 
 import numpy as np
 

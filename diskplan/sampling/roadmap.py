@@ -11,7 +11,7 @@ samples along an edge: every edge is decided by :func:`planning.segments_free`.
 from __future__ import annotations
 
 import math
-from typing import Sequence
+from collections.abc import Sequence
 
 import numpy as np
 

@@ -10,7 +10,7 @@ greedy pass again and dropping collinear vertices, every new segment decided by
 from __future__ import annotations
 
 import math
-from typing import Sequence
+from collections.abc import Sequence
 
 import numpy as np
 

@@ -6,7 +6,7 @@ one-at-a-time result.
 
 from __future__ import annotations
 
-from typing import Sequence
+from collections.abc import Sequence
 
 import numpy as np
 import numpy.random  # noqa: F401  (numpy imports it lazily: pay that at import, not in plan())

@@ -7,7 +7,8 @@ centre lies in the closed disk of radius r + r_o around (x_o, y_o): the C-space 
 from __future__ import annotations
 
 import math
-from typing import Any, Iterable, Sequence
+from typing import Any
+from collections.abc import Iterable, Sequence
 
 import numpy as np
 

@@ -8,7 +8,8 @@ from __future__ import annotations
 
 import math
 from numbers import Real
-from typing import Any, Callable, Sequence
+from typing import Any
+from collections.abc import Callable, Sequence
 
 import numpy as np
 
