@@ -27,6 +27,7 @@ sys.path[:0] = [ROOT, HERE]
 
 from diskplan.complete.contact_graph import ContactGraph  # noqa: E402
 from diskplan.world.obstacles import parse_circular_obstacles  # noqa: E402
+from diskplan.world.world import World
 from unsolvable_worlds import held_out_world  # noqa: E402
 
 
@@ -39,11 +40,11 @@ def best_ms(call, budget=0.3):
 
 def measure(name, r, X, Y, obstacles, qI, qG, solvable):
     obstacles = parse_circular_obstacles(obstacles)
-    graph = ContactGraph(r, X, Y, obstacles)
+    graph = ContactGraph(World.from_checked(r, X, Y, obstacles))
     certificate = graph.barrier(qI, qG)
-    build = best_ms(lambda: ContactGraph(r, X, Y, obstacles))
+    build = best_ms(lambda: ContactGraph(World.from_checked(r, X, Y, obstacles)))
     query = best_ms(lambda: graph.barrier(qI, qG))
-    both = best_ms(lambda: ContactGraph(r, X, Y, obstacles).barrier(qI, qG))
+    both = best_ms(lambda: ContactGraph(World.from_checked(r, X, Y, obstacles)).barrier(qI, qG))
     found = certificate is not None
     matches = "" if solvable is None else ("yes" if found == (not solvable) else "NO")
     return f"| {name} | {len(obstacles)} | {build:.3f} | {query:.3f} | {both:.3f} | {'barrier' if found else 'None'} | {matches} |"

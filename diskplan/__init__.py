@@ -5,15 +5,24 @@ The entry point is :class:`CircularMobileRobotPathPlanning` (the course's interf
     import diskplan
     planner = diskplan.CircularMobileRobotPathPlanning(0.5, 6, 5, [(3.0, 1.5, 1.12), (2.5, 3.0, 0.5)], seed=0)
     G, p = planner.plan((1, 1), (5, 3))
+
+Subpackages, bottom up (each imports only those before it): :mod:`~diskplan.geometry`,
+:mod:`~diskplan.world`, :mod:`~diskplan.collision`, :mod:`~diskplan.graphs`,
+:mod:`~diskplan.planning` (the common base), :mod:`~diskplan.sampling`,
+:mod:`~diskplan.complete`, then :mod:`diskplan.registry` and the course's class
+(:mod:`diskplan.path_planning`); beside them :mod:`~diskplan.motion`,
+:mod:`~diskplan.multirobot`, :mod:`~diskplan.drawing` and the command line
+(:mod:`diskplan.cli`, ``python -m diskplan``).
 """
 
 from diskplan.complete import BarrierCertificate, ContactGraph, find_barrier, shortest_path
 from diskplan.motion import apply_motions, format_motions, motion_parameterisation, motions_from_path
 from diskplan.multirobot import TwoRobotGridPlanning
-from diskplan.path_planning import ALGORITHMS, CircularMobileRobotPathPlanning
-from diskplan.planning import PlannerResult, TerminationCondition, path_length
+from diskplan.path_planning import DEFAULT_LENGTH_TOLERANCE, DEFAULT_MAX_ITERATIONS, DEFAULT_TIME_LIMIT, CircularMobileRobotPathPlanning
+from diskplan.planning import Planner, PlannerResult, PlannerSetup, TerminationCondition, path_length
+from diskplan.registry import ALGORITHMS, PLANNERS, get_planner
 from diskplan.sampling import ProbabilisticRoadmap, prm, rrt, rrt_connect, shortcut_path
-from diskplan.world import COURSE_EXAMPLE, Scenario, load_world, save_world
+from diskplan.world import COURSE_EXAMPLE, Scenario, World, load_world, save_world
 
 __version__ = "1.0.0"
 
@@ -23,14 +32,22 @@ __all__ = [
     "COURSE_EXAMPLE",
     "CircularMobileRobotPathPlanning",
     "ContactGraph",
+    "DEFAULT_LENGTH_TOLERANCE",
+    "DEFAULT_MAX_ITERATIONS",
+    "DEFAULT_TIME_LIMIT",
+    "PLANNERS",
+    "Planner",
     "PlannerResult",
+    "PlannerSetup",
     "ProbabilisticRoadmap",
     "Scenario",
     "TerminationCondition",
     "TwoRobotGridPlanning",
+    "World",
     "apply_motions",
     "find_barrier",
     "format_motions",
+    "get_planner",
     "load_world",
     "motion_parameterisation",
     "motions_from_path",

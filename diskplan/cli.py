@@ -1,4 +1,5 @@
-"""Command line: plan a world with the RRT and show or save the figure.
+"""Command line: plan a world with any registered planner, print the path and the motion
+plan, and show or save the figure (``python main.py`` or ``python -m diskplan``).
 
     python main.py                          # the course's example, figure on screen
     python main.py --save out.png           # ... saved instead
@@ -7,7 +8,7 @@
     python main.py --world examples/needle_gap.json --algorithm shortest   # the exact optimum
     python main.py --world examples/barrier.json   # no path: the proof, drawn
     python main.py --world examples/forest.json --beside shortest   # RRT and the optimum side by side
-    python main.py --two-robots --animate swap.gif   # two robots on a grid (multirobot.py, draw_two_robots.py)
+    python main.py --two-robots --animate swap.gif   # two robots on a grid (diskplan.multirobot)
     python main.py --world examples/bug_trap.json --animate run.gif   # tree growing, then the robot
 
 Without a display the figure is saved (default ``rrt_plan.png``) and the file named.
@@ -27,9 +28,10 @@ from diskplan.drawing.cspace import draw_plan
 from diskplan.motion.motion_plan import format_motions, motions_from_path, total_rotation
 from diskplan.multirobot.demo import add_cli_arguments, run_demo
 from diskplan.path_planning import CircularMobileRobotPathPlanning
+from diskplan.registry import PLANNERS, get_planner
 from diskplan.world.scenario import COURSE_EXAMPLE, Scenario, load_world
 
-__all__ = ['DEFAULT_FIGURE', 'NON_INTERACTIVE_BACKENDS', 'build_parser', 'format_path', 'plan_world', 'main']
+__all__ = ["DEFAULT_FIGURE", "NON_INTERACTIVE_BACKENDS", "build_parser", "format_path", "plan_world", "main"]
 
 
 DEFAULT_FIGURE = "rrt_plan.png"
@@ -37,13 +39,18 @@ NON_INTERACTIVE_BACKENDS = {"agg", "pdf", "ps", "svg", "cairo", "template", "pgf
 
 
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(description="Plan a path for a disk robot among disk obstacles with an exact RRT.")
-    parser.add_argument("--world", metavar="FILE.json", help="world file (format of ../shared/scenarios); default: the course's example")
+    planners = "; ".join(f"{name}: {cls.summary}" for name, cls in PLANNERS.items())
+    parser = argparse.ArgumentParser(
+        description="Plan a path for a disk robot among disk obstacles with an exact planner, print the path and the motion plan, and show or save the figure.",
+        epilog=f"planners (--algorithm, --beside): {planners}. World files: JSON, the format of docs/worlds.md; examples in examples/.",
+    )
+    parser.add_argument("--world", metavar="FILE.json", help="world file (JSON, see docs/worlds.md; examples in examples/); default: the course's example")
     parser.add_argument("--seed", type=int, default=0, help="random seed (default 0; the same seed gives the same tree and path)")
     parser.add_argument("--pr", type=float, default=0.1, help="goal-sampling probability in [0, 1] (default 0.1)")
     parser.add_argument("--max-iterations", type=int, default=None, help="iteration limit (default: the planner's)")
     parser.add_argument("--time-limit", type=float, default=None, help="time limit in seconds (default: the planner's)")
-    parser.add_argument("--algorithm", metavar="NAME", default="rrt", help="planner: rrt (default), rrt_connect, prm or shortest (the exact shortest path)")
+    parser.add_argument("--algorithm", metavar="NAME", default="rrt", help=f"planner: {', '.join(PLANNERS)} (default rrt; see below)")
+    parser.add_argument("--margin", type=float, default=0.0, metavar="M", help="the robot keeps at least M from obstacles and walls (default 0)")
     parser.add_argument("--length-tolerance", type=float, default=None, metavar="EPS", help="shortest: the path is at most (1 + EPS) times the optimum (default 1e-3)")
     parser.add_argument("--shortcut", action="store_true", help="shorten the path found by exact shortcutting")
     parser.add_argument("--beside", metavar="NAME", help="also plan with this algorithm and draw it in a second panel (e.g. shortest)")
@@ -79,8 +86,9 @@ def format_path(path: Sequence[Sequence[float]]) -> str:
 
 def _planner_label(args: argparse.Namespace, algorithm: str) -> str:
     """The planner's name for figure titles, e.g. "RRT, pr 0.1, seed 0" or "PRM + shortcut, seed 3"."""
-    name = {"rrt": f"RRT, pr {args.pr:g}", "rrt_connect": "RRT-Connect", "prm": "PRM", "shortest": "shortest path"}.get(algorithm, algorithm)
-    return name + (" + shortcut" if args.shortcut else "") + ("" if algorithm == "shortest" else f", seed {args.seed}")
+    planner = get_planner(algorithm)
+    name = planner.label + (f", pr {args.pr:g}" if "pr" in planner.options else "")
+    return name + (" + shortcut" if args.shortcut else "") + (f", seed {args.seed}" if planner.samples or args.shortcut else "") + (f", margin {args.margin:g}" if args.margin else "")
 
 
 def _summary(world: Scenario, result: Any) -> str:
@@ -97,15 +105,14 @@ def _panel(ax: Any, world: Scenario, args: argparse.Namespace, algorithm: str, p
     title = f"{world.name}: {_planner_label(args, algorithm)}" + ("" if p else " (no path exists)" if result.certificate is not None else " (no path)")
     if p:
         title += f"\nlength {result.path_length:.4f}" + ("" if result.optimal_length is None else f" (optimum {result.optimal_length:.4f})")
-    graph_label = {"rrt": "RRT tree", "rrt_connect": "RRT-Connect trees", "prm": "roadmap", "shortest": "tangent graph built"}.get(algorithm, "graph")
-    draw_plan(ax, world.robot_radius, world.Xmax, world.Ymax, world.obstacles, world.qI, world.qG, G, p, title=title, certificate=result.certificate, graph_label=graph_label)
+    draw_plan(ax, world.robot_radius, world.Xmax, world.Ymax, world.obstacles, world.qI, world.qG, G, p, title=title, certificate=result.certificate, graph_label=get_planner(algorithm).graph_label, margin=args.margin)
 
 
 def plan_world(world: Scenario, args: argparse.Namespace, algorithm: str | None = None):
     """Build the planner for ``world`` from the options (``algorithm`` overrides
     ``--algorithm``) and run it; returns (planner, G, p)."""
 
-    options = {"pr": args.pr, "seed": args.seed, "algorithm": algorithm or args.algorithm, "shortcut": args.shortcut}
+    options = {"pr": args.pr, "seed": args.seed, "algorithm": algorithm or args.algorithm, "shortcut": args.shortcut, "margin": args.margin}
     if args.max_iterations is not None:
         options["max_iterations"] = args.max_iterations
     if args.time_limit is not None:
@@ -120,11 +127,9 @@ def plan_world(world: Scenario, args: argparse.Namespace, algorithm: str | None 
 def main(argv: Sequence[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     if args.two_robots:
-
         return run_demo(args, show=args.save is None and _has_display())
     try:
         if args.animate:
-
             check_animation_target(args.animate)  # before planning: a .mp4 without ffmpeg fails at once
         world = load_world(args.world) if args.world else COURSE_EXAMPLE
         planner, G, p = plan_world(world, args)
@@ -144,7 +149,6 @@ def main(argv: Sequence[str] | None = None) -> int:
         print("no path")
     motions = None
     if p:
-
         motions = motions_from_path(world.qI, world.qG, p)
         print(f"motion plan ({len(motions)} motions, total rotation {total_rotation(motions):.3f} rad):")
         print(format_motions(motions))

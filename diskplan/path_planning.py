@@ -28,30 +28,22 @@ import numpy.random  # noqa: F401  (numpy imports it lazily: pay that at import,
 from diskplan.collision.checker import DiskCollisionChecker
 from diskplan.complete.certificate import BarrierCertificate
 from diskplan.complete.contact_graph import ContactGraph
-from diskplan.complete.shortest import shortest_path
-from diskplan.complete.tangent_graph import TangentGraph
-from diskplan.graphs.graph import Graph
-from diskplan.graphs.tree import Tree, TreePair
+from diskplan.planning.planner import Planner, PlannerSetup
 from diskplan.planning.result import PlannerResult, path_length
 from diskplan.planning.strategies import EuclideanDistanceComputator, StraightEdgeCreator
 from diskplan.planning.termination import TerminationCondition
-from diskplan.sampling.bidirectional import rrt_connect
-from diskplan.sampling.roadmap import ProbabilisticRoadmap, prm
+from diskplan.registry import ALGORITHMS, get_planner
 from diskplan.sampling.shortcut import shortcut_path
-from diskplan.sampling.single_tree import rrt
-from diskplan.world.obstacles import parse_circular_obstacles
-from diskplan.world.validation import configuration, finite_number, real_number, workspace
+from diskplan.world.validation import configuration, finite_number, real_number
+from diskplan.world.world import World
 
-__all__ = ['DEFAULT_MAX_ITERATIONS', 'DEFAULT_TIME_LIMIT', 'ALGORITHMS', 'DEFAULT_LENGTH_TOLERANCE', 'CircularMobileRobotPathPlanning']
+__all__ = ["DEFAULT_MAX_ITERATIONS", "DEFAULT_TIME_LIMIT", "ALGORITHMS", "DEFAULT_LENGTH_TOLERANCE", "CircularMobileRobotPathPlanning"]
 
 
 #: iteration limit of :meth:`CircularMobileRobotPathPlanning.plan` by default
 DEFAULT_MAX_ITERATIONS = 2_000_000
 #: time limit in seconds of :meth:`CircularMobileRobotPathPlanning.plan` by default
 DEFAULT_TIME_LIMIT = 10.0
-#: the planners behind ``algorithm=``: single-tree RRT, balanced bidirectional RRT, PRM,
-#: and the exact shortest path on the tangent graph
-ALGORITHMS = ("rrt", "rrt_connect", "prm", "shortest")
 #: how much longer than the optimum ``algorithm="shortest"``'s path may be, by default (0.1 %)
 DEFAULT_LENGTH_TOLERANCE = 1e-3
 
@@ -75,18 +67,22 @@ class CircularMobileRobotPathPlanning:
             default ``1e-9 * max(Xmax, Ymax)``).
         tol: nearest points closer than this to a vertex use the vertex, and motions
             shorter than this are dropped (default ``1e-7 * max(Xmax, Ymax)``).
-        algorithm: ``"rrt"`` (:func:`planning.rrt`), ``"rrt_connect"``
-            (:func:`rrt_connect.rrt_connect`, two trees; ``pr`` is not used), ``"prm"``
-            (:func:`prm.prm`; the roadmap is built at the first ``plan`` and kept for
-            later calls on this object, growing when a query needs it) or
-            ``"shortest"`` (:func:`shortest_path.shortest_path`: the exact shortest path
-            on the tangent graph, searched with A*; complete; ``pr`` and ``seed`` are not
-            used, ``max_iterations`` counts A* expansions).
+        algorithm: a name of the registry (:data:`diskplan.registry.PLANNERS`):
+            ``"rrt"`` (:func:`diskplan.sampling.rrt`), ``"rrt_connect"``
+            (:func:`diskplan.sampling.rrt_connect`, two trees; ``pr`` is not used),
+            ``"prm"`` (:func:`diskplan.sampling.prm`; the roadmap is built at the first
+            ``plan`` and kept for later calls on this object, growing when a query needs
+            it) or ``"shortest"`` (:func:`diskplan.complete.shortest_path`: the exact
+            shortest path on the tangent graph, searched with A*; complete; ``pr`` and
+            ``seed`` are not used, ``max_iterations`` counts A* expansions).
         shortcut: shorten every path found with :func:`shortcut.shortcut_path` (exact;
             ``last_result.details`` then holds the lengths before and after).
         length_tolerance: ``"shortest"`` only: the returned path is at most
             ``(1 + length_tolerance)`` times the optimum (``last_result.optimal_length``);
             positive.
+        margin: m >= 0 (a length): the robot keeps more than m from every obstacle and
+            at least m from every wall. Planning, the proof that no path exists and the
+            optimum are for a robot of radius r + m (:class:`diskplan.world.World`).
 
     Every ``plan`` first decides exactly whether a path exists (:class:`barrier.ContactGraph`,
     built here, like the collision checker's obstacle grid, since it depends on the world
@@ -116,9 +112,14 @@ class CircularMobileRobotPathPlanning:
         algorithm: str = "rrt",
         shortcut: bool = False,
         length_tolerance: float = DEFAULT_LENGTH_TOLERANCE,
+        margin: float = 0.0,
     ):
-        self.robot_radius, self.Xmax, self.Ymax = workspace(robot_radius, Xmax, Ymax)
-        self.obstacles = parse_circular_obstacles(circular_obstacles)
+        #: the robot, its box and the obstacles, and what follows from them
+        self.world = World(robot_radius, Xmax, Ymax, circular_obstacles, margin=margin)
+        self.robot_radius, self.Xmax, self.Ymax = self.world.robot_radius, self.world.Xmax, self.world.Ymax
+        self.margin = self.world.margin
+        self.obstacles = self.world.obstacles
+        planner_class = get_planner(algorithm)
         self.pr = finite_number(pr, "pr")
         if not 0.0 <= self.pr <= 1.0:
             raise ValueError(f"pr is a probability and must lie in [0, 1], got {pr!r}")
@@ -143,22 +144,17 @@ class CircularMobileRobotPathPlanning:
             raise ValueError("set max_iterations or time_limit (or both): without a limit an unsolvable world never returns")
         self.max_iterations = max_iterations
         self.time_limit = time_limit
-        scale = max(self.Xmax, self.Ymax)
+        scale = self.world.scale
         self.clearance = 1e-9 * scale if clearance is None else finite_number(clearance, "clearance")
         if self.clearance < 0:
             raise ValueError(f"clearance must be >= 0, got {clearance!r}")
         self.tol = 1e-7 * scale if tol is None else finite_number(tol, "tol")
         if self.tol < 0:
             raise ValueError(f"tol must be >= 0, got {tol!r}")
-        r = self.robot_radius
-        self.cspace = ((r, self.Xmax - r), (r, self.Ymax - r))
+        self.cspace = self.world.bounds
         self.edge_creator = StraightEdgeCreator(0.1 * min(self.Xmax, self.Ymax) / 10)
         self.distance_computator = EuclideanDistanceComputator()
-        self.collision_checker = DiskCollisionChecker(r, self.Xmax, self.Ymax, self.obstacles, self.clearance)
-        if not isinstance(algorithm, str):
-            raise TypeError(f"algorithm must be a str, one of {', '.join(map(repr, ALGORITHMS))}; got {algorithm!r}")
-        if algorithm not in ALGORITHMS:
-            raise ValueError(f"unknown algorithm {algorithm!r}: choose one of {', '.join(map(repr, ALGORITHMS))}")
+        self.collision_checker = DiskCollisionChecker(self.world, self.clearance)
         if not isinstance(shortcut, (bool, np.bool_)):
             raise TypeError(f"shortcut must be True or False, got {shortcut!r}")
         self.algorithm = algorithm
@@ -168,18 +164,28 @@ class CircularMobileRobotPathPlanning:
             raise ValueError(f"length_tolerance must be positive (a relative excess over the optimum, e.g. 1e-3), got {length_tolerance!r}")
         #: the graph of touching C-space obstacles and walls: a property of the world, made
         #: here with the obstacle grid, so that every plan() only asks it (tens of us)
-        self.contact_graph = ContactGraph(r, self.Xmax, self.Ymax, self.obstacles)
-        #: the PRM roadmap (algorithm="prm"), made by the first plan() and kept
-        self.roadmap: ProbabilisticRoadmap | None = None
+        self.contact_graph = ContactGraph(self.world)
+        #: the planner of the registry, built once for this world and asked every query
+        self.planner: Planner = planner_class(
+            PlannerSetup(
+                self.world, self.collision_checker, self.edge_creator, self.distance_computator, self.contact_graph,
+                pr=self.pr, tol=self.tol, clearance=self.clearance, length_tolerance=self.length_tolerance, seed=self.seed,
+            )
+        )
         self.last_result: PlannerResult | None = None
+
+    @property
+    def roadmap(self) -> Any:
+        """PRM's roadmap (``algorithm="prm"``) once the first plan() built it, else None."""
+        return getattr(self.planner, "roadmap", None)
 
     # ----------------------------------------------------------------- checks
     def _configuration(self, q: Any, name: str) -> tuple[float, ...]:
         """Validate qI / qG: 2 or 3 finite numbers, position in the box and collision-free."""
-        return configuration(q, name, self.robot_radius, self.Xmax, self.Ymax, self.obstacles, self.collision_checker.colliding_obstacle)
+        return configuration(q, name, self.world, self.collision_checker.colliding_obstacle)
 
     # --------------------------------------------------------------- planning
-    def plan(self, qI: Sequence[float], qG: Sequence[float]) -> tuple[Graph | TreePair | TangentGraph, list[tuple[float, float]]]:
+    def plan(self, qI: Sequence[float], qG: Sequence[float]) -> tuple[Any, list[tuple[float, float]]]:
         """Plan a collision-free path of centre positions from qI to qG.
 
         Args:
@@ -210,25 +216,8 @@ class CircularMobileRobotPathPlanning:
             return self._no_path(start, goal, certificate, time.perf_counter() - began)
         deciding = time.perf_counter() - began
         rng = np.random.default_rng(self.seed)
-        # The problem and the strategy objects, as every planner of planning.py takes them.
-        problem = (self.cspace, start, goal, self.edge_creator, self.distance_computator, self.collision_checker)
-        limits = dict(numIt=self.max_iterations, time_limit=self.time_limit)
-        if self.algorithm == "rrt":
-            tree, root, goal_vertex, result = rrt(*problem, pG=self.pr, tol=self.tol, rng=rng, **limits)
-            G, path = tree, (tree.get_path(root, goal_vertex) if goal_vertex is not None else [])
-        elif self.algorithm == "rrt_connect":
-            G, path, result = rrt_connect(*problem, tol=self.tol, rng=rng, **limits)
-        elif self.algorithm == "prm":
-            if self.roadmap is None:
-                # Built once per planner (world and seed fixed), then reused by every query.
-                self.roadmap = ProbabilisticRoadmap(self.cspace, self.collision_checker, rng=np.random.default_rng(self.seed), edge_creator=self.edge_creator)
-            G, path, result = prm(*problem, roadmap=self.roadmap, **limits)
-        elif self.algorithm == "shortest":
-            termination = TerminationCondition(self.max_iterations, self.time_limit)
-            G, path, result = shortest_path(
-                self.robot_radius, self.Xmax, self.Ymax, self.obstacles, start[:2], goal[:2],
-                clearance=self.clearance, length_tolerance=self.length_tolerance, termination=termination,
-            )
+        G, path, result = self.planner.solve(start, goal, TerminationCondition(self.max_iterations, self.time_limit), rng)
+        result.algorithm = self.algorithm
         if self.shortcut and len(path) >= 2:
             # The plan's own generator (after planning) draws the shortcut pairs.
             began = time.perf_counter()
@@ -246,18 +235,10 @@ class CircularMobileRobotPathPlanning:
         self.last_result = result
         return G, path
 
-    def _no_path(self, start: tuple[float, ...], goal: tuple[float, ...], certificate: BarrierCertificate, seconds: float) -> tuple[Graph | TreePair, list]:
-        """``(G, [])`` for a world without a path: G holds the start only (the goal too, for
-        ``"rrt_connect"``'s two trees; PRM's roadmap as it is), ``last_result`` the proof."""
-        if self.algorithm == "prm" and self.roadmap is not None:
-            G: Graph | TreePair = self.roadmap
-        else:
-            G = Tree()
-            G.add_vertex(start[:2])
-            if self.algorithm == "rrt_connect":
-                goal_tree = Tree()
-                goal_tree.add_vertex(goal[:2])
-                G = TreePair(G, goal_tree)
+    def _no_path(self, start: tuple[float, ...], goal: tuple[float, ...], certificate: BarrierCertificate, seconds: float) -> tuple[Any, list]:
+        """``(G, [])`` for a world without a path: G is the planner's graph for that case
+        (:meth:`diskplan.planning.Planner.no_path_graph`), ``last_result`` holds the proof."""
+        G = self.planner.no_path_graph(start, goal)
         self.last_result = PlannerResult(
             False, f"no path exists: {certificate}", 0, seconds, G.num_vertices(),
             algorithm=self.algorithm, details={"decision_seconds": seconds}, certificate=certificate,

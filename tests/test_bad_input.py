@@ -12,6 +12,7 @@ import pytest
 
 from exact_checker import path_violations
 from diskplan.path_planning import CircularMobileRobotPathPlanning
+from diskplan.registry import PLANNERS
 from diskplan.world.obstacles import CircularObstacle, parse_circular_obstacles
 
 R, X, Y = 0.5, 6.0, 5.0
@@ -67,8 +68,9 @@ def _raises(error, fragments, call):
         (dict(ymax="five"), TypeError, [r"Ymax", r"real number", r"five"]),
     ],
 )
-def test_bad_robot_or_workspace(kwargs, error, fragments):
-    _raises(error, fragments, lambda: _planner(**kwargs))
+@pytest.mark.parametrize("algorithm", PLANNERS)
+def test_bad_robot_or_workspace(kwargs, error, fragments, algorithm):
+    _raises(error, fragments, lambda: _planner(algorithm=algorithm, **kwargs))
 
 
 # ---------------------------------------------------------------------- obstacles
@@ -164,8 +166,9 @@ def test_pr_bounds_are_legal(pr):
         ((2.5, 4.0), ValueError, [r"{q}", r"collision", r"obstacle 1", r"r \+ r_o = 1"]),  # exactly r + r_o away: closed
     ],
 )
-def test_bad_start_or_goal(which, q, error, fragments):
-    planner = _planner(seed=0, max_iterations=100)
+@pytest.mark.parametrize("algorithm", PLANNERS)
+def test_bad_start_or_goal(which, q, error, fragments, algorithm):
+    planner = _planner(seed=0, max_iterations=100, algorithm=algorithm)
     good = (5.0, 3.0)
     args = (q, good) if which == "qI" else (good, q)
     _raises(error, [f.replace("{q}", which) for f in fragments], lambda: planner.plan(*args))
@@ -180,8 +183,9 @@ def test_collision_message_names_the_callers_obstacle_index():
     assert "0.707107" in message  # the centre's distance to the obstacle
 
 
-def test_bad_input_is_rejected_before_planning():
-    planner = _planner(max_iterations=10)
+@pytest.mark.parametrize("algorithm", PLANNERS)
+def test_bad_input_is_rejected_before_planning(algorithm):
+    planner = _planner(max_iterations=10, algorithm=algorithm)
     with pytest.raises(ValueError):
         planner.plan((1.0, 1.0), (3.0, 1.5))
     assert planner.last_result is None
@@ -209,8 +213,9 @@ def test_bad_input_is_rejected_before_planning():
         (0.5, [(3.0, 2.5, 1.0)], (3.0 + 1.5 + 1e-9, 2.5), (0.6, 0.6)),
     ],
 )
-def test_legal_unusual_input_plans_a_valid_path(r, obstacles, qI, qG):
-    planner = CircularMobileRobotPathPlanning(r, X, Y, obstacles, seed=1, max_iterations=30_000, time_limit=None)
+@pytest.mark.parametrize("algorithm", PLANNERS)
+def test_legal_unusual_input_plans_a_valid_path(r, obstacles, qI, qG, algorithm):
+    planner = CircularMobileRobotPathPlanning(r, X, Y, obstacles, seed=1, max_iterations=30_000, time_limit=None, algorithm=algorithm)
     G, p = planner.plan(qI, qG)
     plain = [tuple(map(float, o)) if not hasattr(o, "x") else (o.x, o.y, o.r) for o in obstacles]
     assert path_violations(p, r, X, Y, plain, tuple(map(float, qI)), tuple(map(float, qG))) == []

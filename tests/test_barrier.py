@@ -25,6 +25,7 @@ from barrier_checker import certificate_problems, touch
 from exact_checker import path_violations
 from diskplan.path_planning import CircularMobileRobotPathPlanning
 from diskplan.world.obstacles import CircularObstacle, parse_circular_obstacles
+from diskplan.world.world import World
 from worlds import RADIUS_KINDS, ring_world, straight_line_world, wall_world
 
 FAST = settings(deadline=None, max_examples=40)
@@ -91,7 +92,7 @@ def test_the_lean_and_the_vectorised_paths_agree(seed, radius_kind, n_clutter, k
     for all_pairs, vector in ((10**9, 10**9), (0, 0), (10**9, -1), (1, 10**9)):
         graph = ContactGraph.__new__(ContactGraph)
         graph.ALL_PAIRS_LIMIT, graph.VECTOR_QUERY_LIMIT = all_pairs, vector
-        graph.__init__(world.robot_radius, world.xmax, world.ymax, obstacles)
+        graph.__init__(World(world.robot_radius, world.xmax, world.ymax, obstacles))
         certificate = graph.barrier(world.qI, world.qG)
         if world.solvable:
             assert certificate is None, world.describe()
@@ -117,7 +118,7 @@ def test_touching_pairs_and_wall_contacts_are_exact(seed, n, r):
             obstacles.append((x + step, y, radius) if rng.random() < 0.5 else (x, y - step, radius))
         else:
             obstacles.append((float(rng.uniform(-1, X + 1)), float(rng.uniform(-1, Y + 1)), float(rng.uniform(0.05, 0.6))))
-    graph = ContactGraph(r, X, Y, parse_circular_obstacles(obstacles))
+    graph = ContactGraph(World(r, X, Y, obstacles))
     kept = set(graph.obstacle_index.tolist())
     expected = {(i, j) for i in kept for j in kept if i < j and touch(obstacles[i], obstacles[j], r)}
     assert set(map(tuple, graph.touching.tolist())) == expected
@@ -166,7 +167,7 @@ def test_few_disks_touch_and_reach_walls_exactly(seed, n, r, scalar):
     graph = ContactGraph.__new__(ContactGraph)
     if not scalar:
         graph.SCALAR_LIMIT = -1  # the numpy path, for comparison
-    graph.__init__(r, X, Y, parse_circular_obstacles(obstacles))
+    graph.__init__(World(r, X, Y, obstacles))
     kept = set(graph.obstacle_index.tolist())
     expected = {(i, j) for i in kept for j in kept if i < j and touch(obstacles[i], obstacles[j], r)}
     assert set(map(tuple, graph.touching.tolist())) == expected
@@ -189,7 +190,7 @@ def test_the_plain_float_and_numpy_constructions_agree(seed, radius_kind, n_clut
     for scalar_limit in (10**9, -1):
         graph = ContactGraph.__new__(ContactGraph)
         graph.SCALAR_LIMIT = scalar_limit
-        graph.__init__(world.robot_radius, world.xmax, world.ymax, obstacles)
+        graph.__init__(World(world.robot_radius, world.xmax, world.ymax, obstacles))
         certificate = graph.barrier(world.qI, world.qG)
         answers.append((graph.obstacle_index.tolist(), graph.touching.tolist(), graph.wall_contacts, certificate))
     assert answers[0] == answers[1]
@@ -197,7 +198,7 @@ def test_the_plain_float_and_numpy_constructions_agree(seed, radius_kind, n_clut
 
 def test_one_graph_answers_many_queries():
     world = ring_world(3, "normal", 20, "goal")
-    graph = ContactGraph(world.robot_radius, world.xmax, world.ymax, parse_circular_obstacles(world.obstacles))
+    graph = ContactGraph(World(world.robot_radius, world.xmax, world.ymax, world.obstacles))
     _check(graph.barrier(world.qI, world.qG), world.robot_radius, world.xmax, world.ymax, world.obstacles, world.qI, world.qG)
     reverse = _check(graph.barrier(world.qG, world.qI), world.robot_radius, world.xmax, world.ymax, world.obstacles, world.qG, world.qI)
     assert reverse.around == "qI"

@@ -18,6 +18,7 @@ from hypothesis import strategies as st
 
 from complete_worlds import DiskWorld, chain_world, dyadic_world, random_world
 from exact_checker import path_type_problems, path_violations
+from diskplan.registry import PLANNERS
 from diskplan.complete.contact_graph import find_barrier
 from diskplan.path_planning import CircularMobileRobotPathPlanning
 from oracles import brute_force_shortest_length, certificate_problems, exact_segment_free, flood_fill_decision
@@ -25,7 +26,7 @@ from worlds import RADIUS_KINDS, ring_world, straight_line_world, wall_world
 
 seeds = st.integers(0, 2**32 - 1)
 radius_kinds = st.sampled_from(RADIUS_KINDS)
-ALGORITHMS = ("rrt", "rrt_connect", "prm", "shortest")
+ALGORITHMS = tuple(PLANNERS)  # every registered planner meets these tests
 #: the iteration limit of the sampling planners on solvable worlds (test_planner's)
 SOLVE_ITERATIONS = 30_000
 #: rounding of a length summed in floats, relative (the path is exact; its float sum is not)

@@ -6,6 +6,7 @@ import ast
 import json
 import math
 import os
+import re
 import subprocess
 import sys
 
@@ -63,6 +64,9 @@ def test_save_writes_a_png_and_prints_a_valid_path(tmp_path):
     assert path_type_problems(path) == []
     assert path_violations(path, COURSE["robot_radius"], COURSE["Xmax"], COURSE["Ymax"], COURSE["obstacles"], COURSE["qI"], COURSE["qG"]) == []
     assert f"figure saved to {target}" in done.stdout
+    # The motion plan drives each straight leg with one translation (the RRT splits edges).
+    plan = next(line for line in done.stdout.splitlines() if line.startswith(("R(", "T(")))
+    assert not re.search(r"T\([^)]*\) T\(", plan), plan
 
 
 def test_without_display_the_default_figure_is_saved_in_the_cwd(tmp_path):

@@ -74,11 +74,12 @@ def check_plan(qI, qG, p, motions, *, reverse_allowed=False):
     """Everything the issue promises about a motion plan, checked independently."""
     vertices = distinct_vertices(p)
     trace = simulate(qI, motions)
-    # alternation: per segment at most one rotation, then exactly one translation
+    # alternation: no two rotations in a row, and no two translations one way (segments on
+    # one heading are driven as one translation; only a reversal may follow a translation)
     translations = [i for i, (kind, _) in enumerate(motions) if kind == "T"]
-    assert len(translations) == len(vertices) - 1, (motions, vertices)
     for a, b in zip(motions, motions[1:]):
         assert not (a[0] == "R" and b[0] == "R"), f"two rotations in a row: {motions}"
+        assert not (a[0] == "T" and b[0] == "T" and (a[1] > 0) == (b[1] > 0)), f"two translations in a row, one way: {motions}"
     for kind, amount in motions:
         assert isinstance(amount, float)
         if kind == "R":
@@ -86,12 +87,20 @@ def check_plan(qI, qG, p, motions, *, reverse_allowed=False):
         else:
             assert amount != 0.0
             assert reverse_allowed or amount > 0.0
-    # every translation ends on the next vertex, with its length
-    for k, i in enumerate(translations):
+    # every translation drives a run of segments on one heading (usually one segment): it
+    # ends on the run's last vertex, with the run's length, and the run does not turn
+    k = 0
+    for i in translations:
         x, y, _ = trace[i]
-        (ax, ay), (bx, by) = vertices[k], vertices[k + 1]
-        assert math.hypot(x - bx, y - by) <= POS_TOL, f"translation {k} ends at {(x, y)}, not at vertex {(bx, by)}"
-        assert abs(abs(motions[i][1]) - math.hypot(bx - ax, by - ay)) <= POS_TOL
+        ends = [j for j in range(k + 1, len(vertices)) if math.hypot(x - vertices[j][0], y - vertices[j][1]) <= POS_TOL]
+        assert ends, f"translation {i} ends at {(x, y)}, on no vertex after {vertices[k]}"
+        j = ends[0]
+        run = list(zip(vertices[k:j], vertices[k + 1 : j + 1]))
+        assert abs(abs(motions[i][1]) - sum(math.hypot(bx - ax, by - ay) for (ax, ay), (bx, by) in run)) <= POS_TOL
+        for ((ax, ay), (bx, by)), ((cx, cy), (dx, dy)) in zip(run, run[1:]):
+            assert angle_gap(math.atan2(by - ay, bx - ax), math.atan2(dy - cy, dx - cx)) <= 1e-12, f"translation {i} turns at {(bx, by)}"
+        k = j
+    assert k == len(vertices) - 1, f"the translations end at vertex {k} of {len(vertices) - 1}"
     # the end is qG, heading included
     end = trace[-1] if trace else (qI[0], qI[1], heading(qI))
     assert math.hypot(end[0] - qG[0], end[1] - qG[1]) <= POS_TOL
@@ -530,3 +539,17 @@ def test_static_figure_has_everything_the_issue_asks_for():
         assert angle_gap(math.atan2(gy - ty, gx - tx), 1.0) <= 1e-9
     finally:
         plt.close(fig)
+
+
+def test_a_straight_leg_split_by_the_planner_is_one_translation():
+    from diskplan.motion.motion_plan import apply_motions, motions_from_path
+
+    # (1, 0) and (3, 0) split one straight leg; (3, 2) turns a right angle.
+    p = [(0.0, 0.0), (1.0, 0.0), (3.0, 0.0), (3.0, 2.0)]
+    motions = motions_from_path((0.0, 0.0, 0.0), (3.0, 2.0, math.pi / 2), p)
+    assert motions == [("T", 3.0), ("R", math.pi / 2), ("T", 2.0)]
+    assert apply_motions((0.0, 0.0, 0.0), motions) == pytest.approx((3.0, 2.0, math.pi / 2), abs=1e-15)
+    # Driven backwards and then forwards on one line: two translations, no rotation between.
+    back = motions_from_path((1.0, 0.0, 0.0), (3.0, 0.0, 0.0), [(1.0, 0.0), (0.0, 0.0), (3.0, 0.0)], allow_reverse=True)
+    assert back == [("T", -1.0), ("T", 3.0)]
+

@@ -23,6 +23,7 @@ from diskplan.graphs.graph import Graph, SwathNearest
 from diskplan.graphs.tree import Tree
 from diskplan.collision.disk_set import DiskObstacleSet
 from diskplan.world.obstacles import CircularObstacle, WorldBoundary2D, construct_cspace_obstacle
+from diskplan.world.world import World
 
 seeds = st.integers(0, 2**32 - 1)
 
@@ -84,7 +85,7 @@ def _free_point(rng, r, obstacles, box=10.0, margin=1e-6):
 
 
 def _obstacle_set(obstacles, r, padding=0.0, box=10.0):
-    return DiskObstacleSet.from_obstacles(np.array(obstacles, dtype=float).reshape(-1, 3), r, box, box, padding)
+    return DiskObstacleSet.from_world(World(r, box, box, np.array(obstacles, dtype=float).reshape(-1, 3)), padding)
 
 
 @settings(deadline=None, max_examples=40)

@@ -27,6 +27,7 @@ from diskplan.planning.result import PlannerResult, path_length
 from diskplan.planning.strategies import EuclideanDistanceComputator, StraightEdgeCreator, UniformSampler
 from diskplan.planning.termination import TerminationCondition
 from diskplan.sampling.single_tree import rrt
+from diskplan.world.world import World
 from barrier_checker import certificate_problems
 from worlds import RADIUS_KINDS, straight_line_world, wall_world, ring_world
 
@@ -318,7 +319,7 @@ def test_planning_does_not_touch_global_random_state():
 # ------------------------------------------------------------ strategy objects
 def test_disk_collision_checker():
     r, X, Y = 0.5, 6.0, 5.0
-    checker = DiskCollisionChecker(r, X, Y, np.array(COURSE_OBSTACLES), clearance=1e-6)
+    checker = DiskCollisionChecker(World(r, X, Y, COURSE_OBSTACLES), clearance=1e-6)
     assert checker.clearance == 1e-6
     assert not checker.is_in_collision((r, r)) and not checker.is_in_collision((X - r, 2.0))
     assert checker.is_in_collision((r - 1e-12, 2.0)) and checker.is_in_collision((2.0, Y - r + 1e-12))
@@ -375,7 +376,7 @@ def test_path_length():
 
 def test_rrt_directly():
     r, X, Y = 0.5, 6.0, 5.0
-    checker = DiskCollisionChecker(r, X, Y, np.array(COURSE_OBSTACLES))
+    checker = DiskCollisionChecker(World(r, X, Y, COURSE_OBSTACLES))
     tree, root, goal, result = rrt(
         ((r, X - r), (r, Y - r)), (1.0, 1.0), (5.0, 3.0), StraightEdgeCreator(), EuclideanDistanceComputator(), checker,
         pG=0.1, numIt=20_000, tol=1e-7, rng=np.random.default_rng(1),

@@ -22,14 +22,15 @@ from matplotlib.figure import Figure
 from exact_checker import path_type_problems, path_violations
 from diskplan.graphs.components import GraphCC
 from diskplan.graphs.tree import TreePair
-from diskplan.path_planning import ALGORITHMS, CircularMobileRobotPathPlanning
-from diskplan.world.obstacles import parse_circular_obstacles
+from diskplan.path_planning import CircularMobileRobotPathPlanning
+from diskplan.registry import ALGORITHMS
 from diskplan.collision.checker import CollisionChecker, DiskCollisionChecker
 from diskplan.planning.strategies import EuclideanDistanceComputator, StraightEdgeCreator
 from diskplan.planning.termination import TerminationCondition
 from diskplan.sampling.bidirectional import rrt_connect
 from diskplan.sampling.roadmap import ProbabilisticRoadmap, prm
 from diskplan.sampling.shortcut import shortcut_path
+from diskplan.world.world import World
 from barrier_checker import certificate_problems
 from worlds import RADIUS_KINDS, straight_line_world, wall_world
 
@@ -190,7 +191,7 @@ def test_the_same_seed_gives_the_same_path(algorithm, shortcut):
 # ------------------------------------------------------------------------ rrt_connect
 def test_rrt_connect_trees_are_exact_and_drawn():
     world = forest_world(2)
-    checker = DiskCollisionChecker(world.robot_radius, world.xmax, world.ymax, parse_circular_obstacles(world.obstacles))
+    checker = DiskCollisionChecker(World(world.robot_radius, world.xmax, world.ymax, world.obstacles))
     r = world.robot_radius
     cspace = ((r, world.xmax - r), (r, world.ymax - r))
     trees, p, result = rrt_connect(cspace, world.qI, world.qG, StraightEdgeCreator(), EuclideanDistanceComputator(), checker, ITERATIONS, 1e-7, rng=np.random.default_rng(4))
@@ -229,7 +230,7 @@ def test_rrt_connect_without_the_disk_checkers_extras():
 
     world = forest_world(3, n=30)
     r = world.robot_radius
-    checker = Plain(DiskCollisionChecker(r, world.xmax, world.ymax, parse_circular_obstacles(world.obstacles)))
+    checker = Plain(DiskCollisionChecker(World(r, world.xmax, world.ymax, world.obstacles)))
     cspace = ((r, world.xmax - r), (r, world.ymax - r))
     _, p, result = rrt_connect(cspace, world.qI, world.qG, StraightEdgeCreator(), EuclideanDistanceComputator(), checker, ITERATIONS, 1e-7, rng=np.random.default_rng(0))
     assert result.solved
@@ -305,7 +306,7 @@ def test_prm_roadmap_is_built_once_and_answers_many_queries():
 def test_roadmap_class_multi_query_and_growth():
     world = course_world()
     r = world.robot_radius
-    checker = DiskCollisionChecker(r, world.xmax, world.ymax, parse_circular_obstacles(world.obstacles))
+    checker = DiskCollisionChecker(World(r, world.xmax, world.ymax, world.obstacles))
     cspace = ((r, world.xmax - r), (r, world.ymax - r))
     roadmap = ProbabilisticRoadmap(cspace, checker, rng=np.random.default_rng(0), k=6)
     assert roadmap.build(30) == 30 and roadmap.builds == 1
@@ -343,7 +344,7 @@ def test_roadmap_class_multi_query_and_growth():
 def test_shortcut_of_a_witness_is_exact_and_never_longer(seed, radius_kind, gap, n_clutter, scale):
     """The witness of a wall world, refined into many collinear and zigzag points, shortcut."""
     world = wall_world(seed % 10_000, radius_kind, 30, gap, n_clutter, scale)
-    checker = DiskCollisionChecker(world.robot_radius, world.xmax, world.ymax, parse_circular_obstacles(world.obstacles))
+    checker = DiskCollisionChecker(World(world.robot_radius, world.xmax, world.ymax, world.obstacles))
     rng = np.random.default_rng(seed)
     path = [tuple(map(float, world.witness[0]))]
     for a, b in zip(world.witness, world.witness[1:]):
@@ -382,7 +383,7 @@ def test_shortcut_in_the_planner_reports_both_lengths(algorithm):
 
 def test_shortcut_keeps_short_paths_and_a_straight_line():
     world = course_world()
-    checker = DiskCollisionChecker(world.robot_radius, world.xmax, world.ymax, parse_circular_obstacles(world.obstacles))
+    checker = DiskCollisionChecker(World(world.robot_radius, world.xmax, world.ymax, world.obstacles))
     assert shortcut_path([(1.0, 1.0)], checker) == [(1.0, 1.0)]
     assert shortcut_path([(1.0, 1.0), (2.0, 1.0)], checker) == [(1.0, 1.0), (2.0, 1.0)]
     # Collinear points along a free line collapse to its two ends.
@@ -412,7 +413,7 @@ def test_shortcut_must_be_a_bool(value):
 
 def test_rrt_connect_refuses_a_bad_domain_radius():
     world = course_world()
-    checker = DiskCollisionChecker(0.5, 6, 5, parse_circular_obstacles(world.obstacles))
+    checker = DiskCollisionChecker(World(0.5, 6, 5, world.obstacles))
     with pytest.raises(ValueError, match="domain_radius"):
         rrt_connect(((0.5, 5.5), (0.5, 4.5)), world.qI, world.qG, StraightEdgeCreator(), EuclideanDistanceComputator(), checker, 100, 1e-7, domain_radius=-1.0)
 

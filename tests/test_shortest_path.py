@@ -13,14 +13,14 @@ import pytest
 
 from diskplan.complete import tangent_graph
 from exact_checker import path_type_problems, path_violations
-from diskplan.world.obstacles import parse_circular_obstacles
 from diskplan.planning.termination import TerminationCondition
 from diskplan.complete.shortest import shortest_path
+from diskplan.world.world import World
 
 
 def _solve(r, X, Y, obstacles, start, goal, **options):
     options.setdefault("clearance", 1e-9 * max(X, Y))
-    return shortest_path(r, X, Y, parse_circular_obstacles(obstacles), start, goal, **options)
+    return shortest_path(World(r, X, Y, obstacles), start, goal, **options)
 
 
 def _assert_good(r, X, Y, obstacles, start, goal, p, result, tolerance=1e-3):

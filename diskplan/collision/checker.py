@@ -14,8 +14,9 @@ import numpy as np
 import numpy.random  # noqa: F401  (numpy imports it lazily: pay that at import, not in plan())
 
 from diskplan.collision.disk_set import DiskObstacleSet
+from diskplan.world.world import World
 
-__all__ = ['CollisionChecker', 'EmptyCollisionChecker', 'DiskCollisionChecker', 'stopping_parameters', 'segments_free']
+__all__ = ["CollisionChecker", "EmptyCollisionChecker", "DiskCollisionChecker", "stopping_parameters", "segments_free"]
 
 
 # ------------------------------------------------------------------ collision checking
@@ -100,24 +101,18 @@ class DiskCollisionChecker(CollisionChecker):
     checked against the obstacles only, analytically.
 
     Args:
-        robot_radius: r, the robot's radius.
-        xmax, ymax: the workspace is [0, xmax] x [0, ymax].
-        obstacles: (n, 3) array of (x, y, r_o), e.g. from
-            :func:`obstacle.parse_circular_obstacles`.
+        world: the robot, its box and the obstacles (:class:`diskplan.world.World`; the
+            robot's planning radius ``world.radius`` includes its margin).
         clearance: the margin (a length) that planners keep from obstacles at stopping
             configurations; default ``1e-9 * max(xmax, ymax)``, far above rounding
             error and far below any gap worth planning through.
     """
 
-    def __init__(self, robot_radius: float, xmax: float, ymax: float, obstacles: np.ndarray, clearance: float | None = None):
-        self.robot_radius = float(robot_radius)
-        self.xmax = float(xmax)
-        self.ymax = float(ymax)
-        if clearance is None:
-            clearance = 1e-9 * max(self.xmax, self.ymax)
-        self.clearance = float(clearance)
-        self.obstacles = DiskObstacleSet.from_obstacles(obstacles, self.robot_radius, self.xmax, self.ymax, self.clearance)
-        self.bounds = self.obstacles.bounds
+    def __init__(self, world: World, clearance: float | None = None):
+        self.world = world
+        self.clearance = 1e-9 * world.scale if clearance is None else float(clearance)
+        self.obstacles = DiskObstacleSet.from_world(world, self.clearance)
+        self.bounds = world.bounds
 
     def in_bounds(self, state: Sequence[float]) -> bool:
         """Whether the centre position lies in the closed box [r, Xmax - r] x [r, Ymax - r]."""

@@ -15,9 +15,10 @@ from numpy.typing import ArrayLike
 
 from diskplan.geometry.grids import grid_cells_on_segments, grid_index
 from diskplan.geometry.index_arrays import expand_ranges
+from diskplan.world.world import World
 from diskplan.geometry.kernels import entering_parameter, first_contact, point_segment_distance_sq, segment_offset_distance_sq
 
-__all__ = ['DiskObstacleSet']
+__all__ = ["DiskObstacleSet"]
 
 
 class DiskObstacleSet:
@@ -69,17 +70,9 @@ class DiskObstacleSet:
         self._grid = _ObstacleGrid(self) if len(self.radii) > self.GRID_THRESHOLD else None
 
     @classmethod
-    def from_obstacles(
-        cls, obstacles: np.ndarray, robot_radius: float, xmax: float, ymax: float, padding: float = 0.0
-    ) -> DiskObstacleSet:
-        """The C-space obstacle set of a robot of ``robot_radius`` in [0, xmax] x [0, ymax].
-
-        ``obstacles`` is an (n, 3) array of workspace disks (x, y, r), as returned by
-        :func:`parse_circular_obstacles`.
-        """
-        obstacles = np.asarray(obstacles, dtype=float).reshape(-1, 3)
-        bounds = ((robot_radius, xmax - robot_radius), (robot_radius, ymax - robot_radius))
-        return cls(obstacles[:, :2], obstacles[:, 2] + robot_radius, bounds, padding)
+    def from_world(cls, world: World, padding: float = 0.0) -> DiskObstacleSet:
+        """The C-space obstacle set of ``world``: its grown disks, segments in its box of centres."""
+        return cls(world.centres, world.grown_radii, world.bounds, padding)
 
     def __len__(self) -> int:
         return len(self.radii)

@@ -1,29 +1,11 @@
 """Complete planning: the proof that no path exists, and the exact shortest path.
 """
-from diskplan.complete.angle_intervals import (
-    FIRST_HIDERS,
-    HIDE_MARGIN,
-    HIDER_GROWTH,
-    PINCH_ANGLE,
-    TWO_PI,
-    AngleUnion,
-    in_intervals,
-    mod2pi,
-    staged_hidden,
-    staged_unions,
-)
-from diskplan.complete.certificate import (
-    WALLS,
-    WALLS_COUNTER_CLOCKWISE,
-    BarrierCertificate,
-    chain_polygon,
-    far_corner,
-    far_point,
-    wall_routes,
-)
-from diskplan.complete.contact_graph import ContactGraph, find_barrier
-from diskplan.complete.shortest import CHECK_EVERY, shortest_path
-from diskplan.complete.small_world_tangents import DENSE_LIMIT, SmallWorldTables, all_blocked_intervals, pairs, small_world_tables
-from diskplan.complete.tangent_graph import GRAZE, TangentGraph, prepare_disks
 
-__all__ = ['WALLS', 'WALLS_COUNTER_CLOCKWISE', 'BarrierCertificate', 'far_point', 'far_corner', 'chain_polygon', 'wall_routes', 'ContactGraph', 'find_barrier', 'TWO_PI', 'PINCH_ANGLE', 'HIDE_MARGIN', 'FIRST_HIDERS', 'HIDER_GROWTH', 'mod2pi', 'in_intervals', 'AngleUnion', 'staged_unions', 'staged_hidden', 'DENSE_LIMIT', 'SmallWorldTables', 'pairs', 'all_blocked_intervals', 'small_world_tables', 'GRAZE', 'prepare_disks', 'TangentGraph', 'CHECK_EVERY', 'shortest_path']
+from diskplan.complete.certificate import WALLS, WALLS_COUNTER_CLOCKWISE, BarrierCertificate, far_point, far_corner, chain_polygon, wall_routes
+from diskplan.complete.contact_graph import ContactGraph, find_barrier
+from diskplan.complete.angle_intervals import TWO_PI, PINCH_ANGLE, HIDE_MARGIN, FIRST_HIDERS, HIDER_GROWTH, mod2pi, in_intervals, AngleUnion, staged_unions, staged_hidden
+from diskplan.complete.small_world_tangents import DENSE_LIMIT, SmallWorldTables, pairs, all_blocked_intervals, small_world_tables
+from diskplan.complete.tangent_graph import GRAZE, prepare_disks, TangentGraph
+from diskplan.complete.shortest import CHECK_EVERY, shortest_path, ShortestPathPlanner
+
+__all__ = ["WALLS", "WALLS_COUNTER_CLOCKWISE", "BarrierCertificate", "far_point", "far_corner", "chain_polygon", "wall_routes", "ContactGraph", "find_barrier", "TWO_PI", "PINCH_ANGLE", "HIDE_MARGIN", "FIRST_HIDERS", "HIDER_GROWTH", "mod2pi", "in_intervals", "AngleUnion", "staged_unions", "staged_hidden", "DENSE_LIMIT", "SmallWorldTables", "pairs", "all_blocked_intervals", "small_world_tables", "GRAZE", "prepare_disks", "TangentGraph", "CHECK_EVERY", "shortest_path", "ShortestPathPlanner"]

@@ -13,7 +13,7 @@ import math
 
 import numpy as np
 
-__all__ = ['TWO_PI', 'PINCH_ANGLE', 'HIDE_MARGIN', 'FIRST_HIDERS', 'HIDER_GROWTH', 'mod2pi', 'in_intervals', 'AngleUnion', 'staged_unions', 'staged_hidden']
+__all__ = ["TWO_PI", "PINCH_ANGLE", "HIDE_MARGIN", "FIRST_HIDERS", "HIDER_GROWTH", "mod2pi", "in_intervals", "AngleUnion", "staged_unions", "staged_hidden"]
 
 
 TWO_PI = 2.0 * math.pi

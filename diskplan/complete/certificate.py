@@ -14,7 +14,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
-__all__ = ['WALLS', 'WALLS_COUNTER_CLOCKWISE', 'BarrierCertificate', 'far_point', 'far_corner', 'chain_polygon', 'wall_routes']
+__all__ = ["WALLS", "WALLS_COUNTER_CLOCKWISE", "BarrierCertificate", "far_point", "far_corner", "chain_polygon", "wall_routes"]
 
 
 #: the walls' names: x = 0, x = Xmax, y = 0, y = Ymax

@@ -32,10 +32,10 @@ from diskplan.complete.certificate import WALLS, BarrierCertificate, chain_polyg
 from diskplan.geometry.grids import grid_index
 from diskplan.geometry.index_arrays import expand_ranges, run_sizes, run_starts, sorted_unique
 from diskplan.geometry.predicates import exact_sum_sign, polygon_winding, swept_angle, swept_angles, within_reach
-from diskplan.world.obstacles import parse_circular_obstacles
-from diskplan.world.validation import configuration, workspace
+from diskplan.world.validation import configuration
+from diskplan.world.world import World
 
-__all__ = ['ContactGraph', 'find_barrier']
+__all__ = ["ContactGraph", "find_barrier"]
 
 
 _TWO_PI = 2.0 * math.pi
@@ -68,9 +68,8 @@ class ContactGraph:
     outside B beyond it; a centre beyond the far line goes back to it outside B).
 
     Args:
-        robot_radius, Xmax, Ymax: checked values (:func:`validation.workspace`).
-        obstacles: (n, 3) float array of (x, y, r_o), r_o > 0 and finite
-            (:func:`obstacle.parse_circular_obstacles`); not checked again.
+        world: the robot, its box and the obstacles (:class:`diskplan.world.World`); the
+            contacts are those of the planning radius ``world.radius`` (r plus the margin).
 
     Raises:
         ValueError: the box or a disk that meets it has coordinates beyond 1e300 (the
@@ -92,10 +91,12 @@ class ContactGraph:
     #: query in 0.34 ms plain, 0.41 ms with numpy)
     VECTOR_QUERY_LIMIT = 120
 
-    def __init__(self, robot_radius: float, Xmax: float, Ymax: float, obstacles: np.ndarray):
-        r, X, Y = float(robot_radius), float(Xmax), float(Ymax)
-        self.robot_radius, self.Xmax, self.Ymax = r, X, Y
-        obstacles = np.asarray(obstacles, dtype=float).reshape(-1, 3)
+    def __init__(self, world: World):
+        self.world = world
+        # R (the planning radius) is the robot's radius in every predicate below.
+        X, Y = world.Xmax, world.Ymax
+        self.radius, self.Xmax, self.Ymax = world.radius, X, Y
+        obstacles = world.obstacles
         self.obstacles = obstacles
         margin = max(X, Y)
         self.far_box = (-margin, -margin, X + margin, Y + margin)
@@ -155,7 +156,7 @@ class ContactGraph:
     # ------------------------------------------------------------ construction
     def _disks_meeting_box(self, obstacles: np.ndarray) -> np.ndarray:
         """Indices of the disks that may meet B (kept when unsure: keeping one is harmless)."""
-        r, X, Y = self.robot_radius, self.Xmax, self.Ymax
+        r, X, Y = self.radius, self.Xmax, self.Ymax
         x, y, radius = obstacles[:, 0], obstacles[:, 1], obstacles[:, 2] + r
         with np.errstate(over="ignore", invalid="ignore"):
             # Distance from the centre to B (0 inside), against R with room for rounding.
@@ -169,7 +170,7 @@ class ContactGraph:
         if m < 2:
             empty = np.empty(0, dtype=np.int64)
             return empty, empty
-        r = self.robot_radius
+        r = self.radius
         if m <= self.ALL_PAIRS_LIMIT:
             # Every pair at once, culled in floats with room for rounding (1e-9, far above
             # it): the exact test below sees only the pairs that may touch.
@@ -208,7 +209,7 @@ class ContactGraph:
         pairs the all-pairs cull keeps (its own cut has far more room), the pairs far inside
         the reach (1e-9 relative, far above rounding) touch, and the rest go to the exact
         :func:`geometry.within_reach` in one call. Pairs (i < j) in increasing order."""
-        r = self.robot_radius
+        r = self.radius
         count = len(kept_rows)
         if count < 2:
             return [], []
@@ -249,7 +250,7 @@ class ContactGraph:
         code of each contact). Each wall sum is decided in floats where it is far (1e-9 of
         its terms' size, far above rounding) from 0, the rest by
         :func:`geometry.exact_sum_sign`."""
-        r, X, Y = self.robot_radius, self.Xmax, self.Ymax
+        r, X, Y = self.radius, self.Xmax, self.Ymax
         half_x, half_y, inner_x, inner_y, span = 0.5 * X, 0.5 * Y, 0.5 * X - r, 0.5 * Y - r, X + Y
         kept, largest, contacts, unsure = [], 0.0, [], []
 
@@ -288,7 +289,7 @@ class ContactGraph:
         """Pairs (i < j) whose C-space bounding boxes share a cell of a uniform grid over B:
         a superset of the touching pairs (touching disks have overlapping boxes, and
         clamping points beyond the grid into its border cells keeps the overlap)."""
-        r, X, Y = self.robot_radius, self.Xmax, self.Ymax
+        r, X, Y = self.radius, self.Xmax, self.Ymax
         m = len(kept)
         width, height = max(X - 2 * r, 1e-300), max(Y - 2 * r, 1e-300)
         radius = kept[:, 2] + r
@@ -325,7 +326,7 @@ class ContactGraph:
         if m == 0:
             empty = np.empty(0, dtype=np.int64)
             return empty, empty
-        r = self.robot_radius
+        r = self.radius
         # Rows left, right, bottom, top: x - r_o - r - r (<= 0 reaches), x + r_o + r + r -
         # Xmax (>= 0 reaches), and alike in y.
         side = _WALL_SIDE
@@ -664,6 +665,8 @@ def find_barrier(
     circular_obstacles: Sequence[Any],
     qI: Sequence[float],
     qG: Sequence[float],
+    *,
+    margin: float = 0.0,
 ) -> BarrierCertificate | None:
     """The proof that no path exists from qI to qG, or None when a path exists.
 
@@ -672,6 +675,8 @@ def find_barrier(
             [0, Ymax], as for :class:`midterm.CircularMobileRobotPathPlanning`.
         circular_obstacles: ``(x, y, r)`` tuples or objects with ``.x .y .r``.
         qI, qG: ``(x, y)`` or ``(x, y, theta)``, in the box and collision-free.
+        margin: the robot keeps more than this from obstacles (at least this from walls):
+            the barrier is that of a robot of radius r + margin.
 
     Returns:
         A :class:`BarrierCertificate` (a closed chain of obstacles and walls that winds
@@ -682,9 +687,8 @@ def find_barrier(
         TypeError, ValueError: bad input, with the planner's messages (qI or qG in
             collision names the obstacle).
     """
-    r, X, Y = workspace(robot_radius, Xmax, Ymax)
-    obstacles = parse_circular_obstacles(circular_obstacles)
-    collision = DiskObstacleSet.from_obstacles(obstacles, r, X, Y).colliding_obstacle
-    start = configuration(qI, "qI", r, X, Y, obstacles, collision)
-    goal = configuration(qG, "qG", r, X, Y, obstacles, collision)
-    return ContactGraph(r, X, Y, obstacles).barrier(start, goal)
+    world = World(robot_radius, Xmax, Ymax, circular_obstacles, margin=margin)
+    collision = DiskObstacleSet.from_world(world).colliding_obstacle
+    start = configuration(qI, "qI", world, collision)
+    goal = configuration(qG, "qG", world, collision)
+    return ContactGraph(world).barrier(start, goal)

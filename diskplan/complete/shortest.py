@@ -28,10 +28,12 @@ from typing import Any
 import numpy as np
 
 from diskplan.complete.tangent_graph import TangentGraph
+from diskplan.world.world import World
+from diskplan.planning.planner import Planner
 from diskplan.planning.result import PlannerResult, path_length
 from diskplan.planning.termination import TerminationCondition
 
-__all__ = ['CHECK_EVERY', 'shortest_path']
+__all__ = ["CHECK_EVERY", "shortest_path", "ShortestPathPlanner"]
 
 
 #: the termination condition is asked every this many expansions
@@ -58,10 +60,7 @@ GAP_MARGIN_FACTOR = 64.0
 
 
 def shortest_path(
-    robot_radius: float,
-    Xmax: float,
-    Ymax: float,
-    obstacles: np.ndarray,
+    world: World,
     start: tuple[float, float],
     goal: tuple[float, float],
     *,
@@ -72,9 +71,9 @@ def shortest_path(
     """The shortest free path from start to goal, as a strictly free polyline.
 
     Args:
-        robot_radius: r >= 0; Xmax, Ymax: the workspace [0, Xmax] x [0, Ymax].
-        obstacles: (n, 3) array of (x, y, r_o) (:func:`obstacle.parse_circular_obstacles`).
-        start, goal: validated free (x, y) positions in [r, X - r] x [r, Y - r] (walls allowed).
+        world: the robot, its box and the obstacles (:class:`diskplan.world.World`); the
+            optimum is that of a robot of the planning radius R (r plus the margin).
+        start, goal: validated free (x, y) positions in [R, X - R] x [R, Y - R] (walls allowed).
         clearance: a length; the polyline keeps at most this much margin from the circles
             it turns on (less where gaps are tighter).
         length_tolerance: len(p) <= (1 + length_tolerance) * optimal_length.
@@ -91,13 +90,12 @@ def shortest_path(
     began = time.perf_counter()
     if termination is not None and termination.started == 0.0:
         termination.start()
-    r, X, Y = float(robot_radius), float(Xmax), float(Ymax)
     start = (float(start[0]), float(start[1]))
     goal = (float(goal[0]), float(goal[1]))
     tolerance = float(length_tolerance)
     if not tolerance > 0.0:
         raise ValueError(f"length_tolerance must be positive, got {length_tolerance!r}")
-    graph = TangentGraph(r, X, Y, obstacles, start, goal)
+    graph = TangentGraph(world, start, goal)
     details: dict[str, Any] = {}
 
     def result(solved: bool, reason: str, expansions: int, path: list, optimum: float | None) -> PlannerResult:
@@ -108,7 +106,7 @@ def shortest_path(
         return graph, [start], result(True, "solved", 0, [start], 0.0)
     banned: set[tuple[int, int]] = set()
     expansions = 0
-    checker = _PolylineChecker(obstacles, r, X, Y)
+    checker = _PolylineChecker(world)
     infimum = None  # the first search's optimum: the infimum over free paths
     for search in range(MAX_SEARCHES):
         nodes, sweeps, optimum, spent, stop = _astar(graph, banned, termination, expansions)
@@ -142,7 +140,7 @@ def shortest_path(
                 # gaps that narrow and search again (the infimum stays the first optimum).
                 details["narrow_gaps"] = narrow
                 details["narrow_gaps_why"] = "the optimum passes " + ", ".join(f"a gap of {g:.3g} between {a} and {b}" for a, b, g in narrow) + f", narrower than {margin:.3g} (a returned polyline keeps {checker.distance_margin:.3g} from every disk, so that float checks agree); gaps that narrow were closed"
-                graph = TangentGraph(r, X, Y, obstacles, start, goal, gap_margin=margin)
+                graph = TangentGraph(world, start, goal, gap_margin=margin)
                 banned = set()
                 continue
         banned.update(bad_edges)
@@ -199,11 +197,12 @@ class _PolylineChecker:
     accepts is strictly free in exact arithmetic and under a float check done in absolute
     coordinates (as tests/exact_checker.py does); one grazing a disk by less is refused."""
 
-    def __init__(self, obstacles: np.ndarray, r: float, X: float, Y: float):
-        obstacles = np.asarray(obstacles, dtype=float).reshape(-1, 3)
-        self.bounds = (r, X - r, r, Y - r)
+    def __init__(self, world: World):
+        obstacles, X, Y = world.obstacles, world.Xmax, world.Ymax
+        (xmin, xmax), (ymin, ymax) = world.bounds
+        self.bounds = (xmin, xmax, ymin, ymax)
         self.cx, self.cy = obstacles[:, 0].copy(), obstacles[:, 1].copy()
-        R = obstacles[:, 2] + r
+        R = world.grown_radii
         self.R2 = R**2
         M = max(abs(X), abs(Y), float((np.abs(obstacles[:, :2]).max(axis=1) + R).max()) if len(R) else 0.0)
         #: the least distance (beyond R_k) a segment keeps: MARGIN_ULPS ulps of M
@@ -623,3 +622,20 @@ def _bend_at_wall_contacts(points, owner, contacts, delta, tolerance):
         out.append(b)
         out_owner.append(owner[s])
     return out, out_owner
+
+
+class ShortestPathPlanner(Planner):
+    """:func:`shortest_path` behind the one planner interface (its G is the part of the
+    tangent graph that was built). Draws no samples: ``seed`` and ``pr`` do not change it;
+    ``max_iterations`` counts A* expansions."""
+
+    name = "shortest"
+    label = "shortest path"
+    graph_label = "tangent graph built"
+    summary = "exact shortest path on the tangent graph; complete: proves no path exists"
+    samples = False
+    options = ("length_tolerance", "clearance")
+
+    def solve(self, start, goal, termination, rng):
+        s = self.setup
+        return shortest_path(s.world, start[:2], goal[:2], clearance=s.clearance, length_tolerance=s.length_tolerance, termination=termination)

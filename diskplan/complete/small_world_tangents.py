@@ -18,7 +18,7 @@ import numpy as np
 from diskplan.complete.angle_intervals import PINCH_ANGLE, TWO_PI, AngleUnion, mod2pi
 from diskplan.geometry.index_arrays import expand_ranges
 
-__all__ = ['DENSE_LIMIT', 'SmallWorldTables', 'pairs', 'all_blocked_intervals', 'small_world_tables']
+__all__ = ["DENSE_LIMIT", "SmallWorldTables", "pairs", "all_blocked_intervals", "small_world_tables"]
 
 
 #: largest (rows x columns) of one dense test; bigger tests are split into row chunks

@@ -46,8 +46,9 @@ from diskplan.complete.angle_intervals import HIDE_MARGIN, PINCH_ANGLE, TWO_PI, 
 from diskplan.complete.small_world_tangents import DENSE_LIMIT, small_world_tables
 from diskplan.geometry.index_arrays import expand_ranges
 from diskplan.geometry.predicates import exact_sum_sign, within_reach
+from diskplan.world.world import World
 
-__all__ = ['GRAZE', 'prepare_disks', 'TangentGraph']
+__all__ = ["GRAZE", "prepare_disks", "TangentGraph"]
 
 
 #: a segment counts as free when |c_k - segment|^2 > R_k^2 (1 + GRAZE) for every other disk
@@ -60,8 +61,10 @@ SMALL_WORLD = 64
 DENSE_PAIRS = 0
 
 
-def prepare_disks(obstacles: np.ndarray, r: float, xmax: float, ymax: float, gap_margin: float = 0.0) -> dict[str, Any]:
-    """The C-space disks that matter, and which of them touch or overlap.
+def prepare_disks(world: World, gap_margin: float = 0.0) -> dict[str, Any]:
+    """The C-space disks of ``world`` that matter, and which of them touch or overlap.
+
+    The robot's radius r below is the world's planning radius R (``world.radius``).
 
     ``gap_margin`` >= 0 (a length): pairs and walls whose gap is at most this count as
     touching (0: exact touching). A positive margin closes gaps too narrow for a polyline
@@ -78,10 +81,10 @@ def prepare_disks(obstacles: np.ndarray, r: float, xmax: float, ymax: float, gap
     (px, py, nx, ny): the point P of the wall nearest a wall-dropped disk, on the wall line
     of B's float bounds, and the wall's inward unit normal).
     """
-    obstacles = np.asarray(obstacles, dtype=float).reshape(-1, 3)
-    xmin, xmax_b, ymin, ymax_b = r, xmax - r, r, ymax - r
+    obstacles, r, xmax, ymax = world.obstacles, world.radius, world.Xmax, world.Ymax
+    (xmin, xmax_b), (ymin, ymax_b) = world.bounds
     cx, cy, ro = obstacles[:, 0], obstacles[:, 1], obstacles[:, 2]
-    R = ro + r
+    R = world.grown_radii
     gx = np.maximum(np.maximum(xmin - cx, cx - xmax_b), 0.0)
     gy = np.maximum(np.maximum(ymin - cy, cy - ymax_b), 0.0)
     keep = gx * gx + gy * gy <= R * R * (1.0 + 1e-12)
@@ -199,8 +202,8 @@ class TangentGraph:
     """The lazily built tangent graph of one world and one query (see the module docs).
 
     Args:
-        robot_radius, xmax, ymax: the robot and the workspace [0, xmax] x [0, ymax].
-        obstacles: (n, 3) array of (x, y, r_o) (as :func:`obstacle.parse_circular_obstacles`).
+        world: the robot, its box and the obstacles (:class:`diskplan.world.World`; its
+            planning radius R is the robot's radius here).
         start, goal: free positions in B (may lie on a wall).
         gap_margin: gaps (between disks, or a disk and a wall) of at most this length count
             as closed (:func:`prepare_disks`); 0: only exact touching.
@@ -212,11 +215,13 @@ class TangentGraph:
 
     START, GOAL = 0, 1
 
-    def __init__(self, robot_radius: float, xmax: float, ymax: float, obstacles: np.ndarray, start: tuple[float, float], goal: tuple[float, float], gap_margin: float = 0.0):
-        self.r = float(robot_radius)
+    def __init__(self, world: World, start: tuple[float, float], goal: tuple[float, float], gap_margin: float = 0.0):
+        self.world = world
+        self.r = world.radius
         self.gap_margin = float(gap_margin)
-        self.bounds = (self.r, float(xmax) - self.r, self.r, float(ymax) - self.r)
-        disks = prepare_disks(obstacles, self.r, float(xmax), float(ymax), self.gap_margin)
+        (xmin, xmax), (ymin, ymax) = world.bounds
+        self.bounds = (xmin, xmax, ymin, ymax)
+        disks = prepare_disks(world, self.gap_margin)
         self.disks = disks
         self.cx, self.cy, self.R = disks["cx"], disks["cy"], disks["R"]
         self.n = len(self.R)

@@ -28,7 +28,7 @@ import numpy as np
 from diskplan.drawing.cspace import draw_circular_obstacles, draw_cspace_boundary, draw_cspace_obstacles, draw_robot
 from diskplan.motion.motion_plan import Motion, motion_parameterisation, motions_from_path
 
-__all__ = ['ANIMATION_FORMATS', 'TreeReplay', 'tree_replay', 'check_animation_target', 'PlanAnimation', 'animate_plan', 'write_plan_animation']
+__all__ = ["ANIMATION_FORMATS", "TreeReplay", "tree_replay", "check_animation_target", "PlanAnimation", "animate_plan", "write_plan_animation"]
 
 
 #: file extensions that can be written, and the matplotlib writer for each

@@ -15,7 +15,7 @@ import numpy as np
 
 from diskplan.world.obstacles import parse_circular_obstacles
 
-__all__ = ['draw_configuration', 'draw', 'draw_circular_obstacles', 'draw_cspace_obstacles', 'draw_robot', 'draw_path', 'draw_cspace_boundary', 'draw_barrier', 'draw_plan']
+__all__ = ["draw_configuration", "draw", "draw_circular_obstacles", "draw_cspace_obstacles", "draw_robot", "draw_path", "draw_cspace_boundary", "draw_barrier", "draw_plan", "graph_legend"]
 
 
 def _heading_arrow(ax: Any, q: Sequence[float], length: float, color: str, zorder: float = 5) -> None:
@@ -142,7 +142,16 @@ def draw_barrier(ax: Any, certificate: Any, robot_radius: float, obstacles: Any,
     ax.add_patch(Polygon(certificate.polygon, closed=True, fill=False, edgecolor="tab:purple", linewidth=2.0, zorder=3, label=label))
 
 
-def draw_plan(ax: Any, robot_radius: float, Xmax: float, Ymax: float, obstacles: Any, qI: Sequence[float], qG: Sequence[float], G: Any, path: Sequence[Sequence[float]], title: str = "", legend: str = "outside", certificate: Any = None, graph_label: str = "RRT tree") -> None:
+def graph_legend(graph_label: str, G: Any) -> str:
+    """The legend entry of a planner's graph: its label and vertex count, e.g. "roadmap
+    (1 vertex)" or "RRT tree (13 vertices)"."""
+    count = G.num_vertices() if hasattr(G, "num_vertices") else len(G) if hasattr(G, "__len__") else None
+    if count is None:
+        return graph_label
+    return f"{graph_label} ({count} {'vertex' if count == 1 else 'vertices'})"
+
+
+def draw_plan(ax: Any, robot_radius: float, Xmax: float, Ymax: float, obstacles: Any, qI: Sequence[float], qG: Sequence[float], G: Any, path: Sequence[Sequence[float]], title: str = "", legend: str = "outside", certificate: Any = None, graph_label: str = "RRT tree", margin: float = 0.0) -> None:
     """The full figure of one planning call.
 
     Draws the workspace [0, Xmax] x [0, Ymax], the obstacles filled, their C-space
@@ -165,6 +174,9 @@ def draw_plan(ax: Any, robot_radius: float, Xmax: float, Ymax: float, obstacles:
         certificate: a proof that no path exists (``last_result.certificate``), drawn
             with :func:`draw_barrier`; None draws none.
         graph_label: what G is, for the legend (e.g. "tangent graph").
+        margin: the safety margin the plan keeps (a length): the C-space obstacles and
+            walls are grown by r + margin, and the margin is drawn as a dotted ring
+            around the robot (which is drawn with its real radius r).
     """
     from matplotlib.patches import Rectangle
 
@@ -174,12 +186,14 @@ def draw_plan(ax: Any, robot_radius: float, Xmax: float, Ymax: float, obstacles:
     ax.set_xlim(0, Xmax)
     ax.set_ylim(0, Ymax)
     draw_circular_obstacles(ax, obstacles)
-    draw_cspace_obstacles(ax, obstacles, robot_radius, label=f"C-space obstacles and walls (grown by r = {robot_radius:g})")
-    draw_cspace_boundary(ax, robot_radius, Xmax, Ymax)
+    grown = robot_radius + margin
+    grown_by = f"r + margin = {grown:g}" if margin else f"r = {robot_radius:g}"
+    draw_cspace_obstacles(ax, obstacles, grown, label=f"C-space obstacles and walls (grown by {grown_by})")
+    draw_cspace_boundary(ax, grown, Xmax, Ymax)
     if G is not None:
-        G.draw(ax, vertex_color="0.55", edge_color="0.65", vertex_size=2, linewidth=0.5, label=f"{graph_label} ({len(G)} vertices)" if hasattr(G, "__len__") else graph_label, zorder=1)
+        G.draw(ax, vertex_color="0.55", edge_color="0.65", vertex_size=2, linewidth=0.5, label=graph_legend(graph_label, G), zorder=1)
     if certificate is not None:
-        draw_barrier(ax, certificate, robot_radius, obstacles)
+        draw_barrier(ax, certificate, grown, obstacles)
     if path is not None and len(path):
         draw_path(ax, path, label=f"path ({len(path)} vertices)", vertex_markers=True)
     arrow = max(0.05 * max(Xmax, Ymax), robot_radius * 1.5)
@@ -187,6 +201,11 @@ def draw_plan(ax: Any, robot_radius: float, Xmax: float, Ymax: float, obstacles:
     goal = tuple(qG) if len(qG) >= 3 else (qG[0], qG[1], 0.0)
     draw_robot(ax, start, robot_radius, color="tab:blue", label="robot at start")
     draw_robot(ax, goal, robot_radius, color="tab:red", label="robot at goal")
+    if margin:
+        from matplotlib.patches import Circle
+
+        for q, color, label in ((start, "tab:blue", f"margin {margin:g}"), (goal, "tab:red", None)):
+            ax.add_patch(Circle((q[0], q[1]), grown, fill=False, edgecolor=color, linestyle=":", linewidth=1.0, zorder=4, label=label))
     _heading_arrow(ax, start, arrow, "tab:blue")
     _heading_arrow(ax, goal, arrow, "tab:red")
     ax.set_xlabel("x")

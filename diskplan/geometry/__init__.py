@@ -2,21 +2,10 @@
 
 The bottom layer: it imports nothing else of the package.
 """
-from diskplan.geometry.grids import grid_cells_on_segment, grid_cells_on_segments, grid_index
-from diskplan.geometry.index_arrays import expand_ranges, run_sizes, run_starts, sorted_unique
-from diskplan.geometry.kernels import (
-    entering_parameter,
-    euclidean_distance,
-    first_contact,
-    get_euclidean_distance,
-    nearest_point_on_segment,
-    point_segment_distance,
-    point_segment_distance_sq,
-    segment_offset_distance_sq,
-    segment_segment_distance,
-    segments_intersect,
-    timed_min_distance,
-)
-from diskplan.geometry.predicates import exact_sum_sign, polygon_winding, side_sign, swept_angle, swept_angles, within_reach
 
-__all__ = ['expand_ranges', 'run_starts', 'run_sizes', 'sorted_unique', 'euclidean_distance', 'get_euclidean_distance', 'nearest_point_on_segment', 'point_segment_distance_sq', 'segment_offset_distance_sq', 'point_segment_distance', 'segments_intersect', 'segment_segment_distance', 'first_contact', 'entering_parameter', 'timed_min_distance', 'grid_index', 'grid_cells_on_segments', 'grid_cells_on_segment', 'within_reach', 'exact_sum_sign', 'side_sign', 'swept_angle', 'swept_angles', 'polygon_winding']
+from diskplan.geometry.index_arrays import expand_ranges, run_starts, run_sizes, sorted_unique
+from diskplan.geometry.kernels import euclidean_distance, get_euclidean_distance, nearest_point_on_segment, point_segment_distance_sq, segment_offset_distance_sq, point_segment_distance, segments_intersect, segment_segment_distance, first_contact, entering_parameter, timed_min_distance
+from diskplan.geometry.grids import grid_index, grid_cells_on_segments, grid_cells_on_segment
+from diskplan.geometry.predicates import within_reach, exact_sum_sign, side_sign, swept_angle, swept_angles, polygon_winding
+
+__all__ = ["expand_ranges", "run_starts", "run_sizes", "sorted_unique", "euclidean_distance", "get_euclidean_distance", "nearest_point_on_segment", "point_segment_distance_sq", "segment_offset_distance_sq", "point_segment_distance", "segments_intersect", "segment_segment_distance", "first_contact", "entering_parameter", "timed_min_distance", "grid_index", "grid_cells_on_segments", "grid_cells_on_segment", "within_reach", "exact_sum_sign", "side_sign", "swept_angle", "swept_angles", "polygon_winding"]

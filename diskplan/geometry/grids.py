@@ -11,7 +11,7 @@ import numpy as np
 
 from diskplan.geometry.index_arrays import sorted_unique
 
-__all__ = ['grid_index', 'grid_cells_on_segments', 'grid_cells_on_segment']
+__all__ = ["grid_index", "grid_cells_on_segments", "grid_cells_on_segment"]
 
 
 def grid_index(values: np.ndarray, origin: float, cell: float, count: int) -> np.ndarray:

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ['expand_ranges', 'run_starts', 'run_sizes', 'sorted_unique']
+__all__ = ["expand_ranges", "run_starts", "run_sizes", "sorted_unique"]
 
 
 def expand_ranges(starts: np.ndarray, counts: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

@@ -13,7 +13,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike
 
-__all__ = ['euclidean_distance', 'get_euclidean_distance', 'nearest_point_on_segment', 'point_segment_distance_sq', 'segment_offset_distance_sq', 'point_segment_distance', 'segments_intersect', 'segment_segment_distance', 'first_contact', 'entering_parameter', 'timed_min_distance']
+__all__ = ["euclidean_distance", "get_euclidean_distance", "nearest_point_on_segment", "point_segment_distance_sq", "segment_offset_distance_sq", "point_segment_distance", "segments_intersect", "segment_segment_distance", "first_contact", "entering_parameter", "timed_min_distance"]
 
 
 def _dot(u: np.ndarray, v: np.ndarray) -> np.ndarray:

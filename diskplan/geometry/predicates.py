@@ -14,7 +14,7 @@ from collections.abc import Sequence
 import numpy as np
 from numpy.typing import ArrayLike
 
-__all__ = ['within_reach', 'exact_sum_sign', 'side_sign', 'swept_angle', 'swept_angles', 'polygon_winding']
+__all__ = ["within_reach", "exact_sum_sign", "side_sign", "swept_angle", "swept_angles", "polygon_winding"]
 
 
 # --------------------------------------------------------------------- exact predicates

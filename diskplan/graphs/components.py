@@ -10,7 +10,7 @@ import numpy as np
 
 from diskplan.graphs.graph import Graph, grown_array
 
-__all__ = ['GraphCC']
+__all__ = ["GraphCC"]
 
 
 class GraphCC(Graph):

@@ -15,7 +15,7 @@ import numpy as np
 
 from diskplan.geometry.kernels import nearest_point_on_segment
 
-__all__ = ['Edge', 'EdgeStraight']
+__all__ = ["Edge", "EdgeStraight"]
 
 
 class Edge:

@@ -11,7 +11,7 @@ import itertools
 from collections import deque
 from collections.abc import Callable, Hashable
 
-__all__ = ['Frontier', 'QueueBFS', 'QueueDFS', 'QueueAstar', 'get_frontier']
+__all__ = ["Frontier", "QueueBFS", "QueueDFS", "QueueAstar", "get_frontier"]
 
 
 class Frontier:

@@ -25,7 +25,7 @@ from diskplan.graphs.edge import EdgeStraight
 from diskplan.graphs.frontiers import get_frontier
 from diskplan.graphs.swath_index import SwathIndex, nearest_segments, segment_projection
 
-__all__ = ['SwathNearest', 'Graph']
+__all__ = ["SwathNearest", "Graph"]
 
 
 class SwathNearest:

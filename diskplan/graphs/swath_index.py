@@ -18,7 +18,7 @@ import numpy as np
 from diskplan.geometry.grids import grid_cells_on_segments, grid_index
 from diskplan.geometry.index_arrays import expand_ranges, run_sizes, run_starts
 
-__all__ = ['nearest_segments', 'segment_projection', 'SwathIndex']
+__all__ = ["nearest_segments", "segment_projection", "SwathIndex"]
 
 
 def nearest_segments(ea: np.ndarray, eb: np.ndarray, queries: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

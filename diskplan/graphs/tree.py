@@ -14,7 +14,7 @@ import numpy as np
 from diskplan.geometry.index_arrays import run_starts
 from diskplan.graphs.graph import Graph, grown_array
 
-__all__ = ['Tree', 'TreePair']
+__all__ = ["Tree", "TreePair"]
 
 
 class Tree(Graph):
@@ -281,14 +281,17 @@ class TreePair:
             tail = tail[1:]
         return head + tail
 
-    def draw(self, ax: Any, start_color: str = "tab:blue", goal_color: str = "tab:orange", vertex_size: float = 4.0, linewidth: float = 0.6, alpha: float = 1.0, zorder: float = 1.0, **_: Any) -> None:
+    def draw(self, ax: Any, start_color: str = "tab:blue", goal_color: str = "tab:orange", vertex_size: float = 4.0, linewidth: float = 0.6, alpha: float = 1.0, zorder: float = 1.0, label: str | None = None, **_: Any) -> None:
         """Draw both trees on a matplotlib axis (one ``LineCollection`` each), in two colours.
 
-        Extra keywords meant for :meth:`Graph.draw` (``vertex_color``, ``edge_color``,
-        ``label``) are accepted and ignored, so code that draws a single tree also draws a pair.
+        ``label`` names the pair in the legend (its first tree's entry: "<label>: from qI",
+        the second's "from qG"). Extra keywords meant for :meth:`Graph.draw`
+        (``vertex_color``, ``edge_color``) are accepted and ignored, so code that draws a
+        single tree also draws a pair.
         """
-        self.start_tree.draw(ax, vertex_color=start_color, edge_color=start_color, vertex_size=vertex_size, linewidth=linewidth, alpha=alpha, label="tree from qI", zorder=zorder)
-        self.goal_tree.draw(ax, vertex_color=goal_color, edge_color=goal_color, vertex_size=vertex_size, linewidth=linewidth, alpha=alpha, label="tree from qG", zorder=zorder)
+        first, second = (f"{label}: from qI", "from qG") if label else ("tree from qI", "tree from qG")
+        self.start_tree.draw(ax, vertex_color=start_color, edge_color=start_color, vertex_size=vertex_size, linewidth=linewidth, alpha=alpha, label=first, zorder=zorder)
+        self.goal_tree.draw(ax, vertex_color=goal_color, edge_color=goal_color, vertex_size=vertex_size, linewidth=linewidth, alpha=alpha, label=second, zorder=zorder)
         if self.connection is not None:
             a = self.start_tree.get_vertex(self.connection[0])
             b = self.goal_tree.get_vertex(self.connection[1])

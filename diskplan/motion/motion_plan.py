@@ -33,7 +33,7 @@ import numpy as np
 
 from diskplan.world.validation import finite_number
 
-__all__ = ['Motion', 'ANGLE_ZERO', 'normalize_angle', 'motion_waypoints', 'apply_motions', 'motions_from_path', 'total_rotation', 'total_translation', 'format_motions', 'MotionParameterisation', 'motion_parameterisation']
+__all__ = ["Motion", "ANGLE_ZERO", "normalize_angle", "motion_waypoints", "apply_motions", "motions_from_path", "total_rotation", "total_translation", "format_motions", "MotionParameterisation", "motion_parameterisation"]
 
 
 #: a motion: ("R", angle in radians) or ("T", signed distance in the world's length unit)
@@ -216,8 +216,9 @@ def motions_from_path(qI: Sequence[float], qG: Sequence[float], p: Sequence[Sequ
     For each segment of p: a rotation in place to face along it (the shortest turn, an
     angle in [-pi, pi]; counter-clockwise positive), then a translation by its length.
     At the end a rotation to qG's heading. Rotations that are zero up to rounding
-    (at most :data:`ANGLE_ZERO` rad) are left out; repeated vertices of p give no motion,
-    so no translation has zero length.
+    (at most :data:`ANGLE_ZERO` rad) are left out, and the translations on either side of
+    one are merged into one (no two translations follow each other on one heading);
+    repeated vertices of p give no motion, so no translation has zero length.
 
     Args:
         qI, qG: ``(x, y)`` (heading 0) or ``(x, y, theta)``; theta in radians, any real.
@@ -258,16 +259,25 @@ def motions_from_path(qI: Sequence[float], qG: Sequence[float], p: Sequence[Sequ
     motions: list[Motion] = []
     theta = theta_start  # the simulated heading, exactly as apply_motions will have it
 
-    def face(target: float) -> None:
+    def face(target: float) -> bool:
+        """Turn to ``target`` unless the turn is zero up to rounding; whether it turned."""
         nonlocal theta
         angle = normalize_angle(target - theta)
         if abs(angle) > ANGLE_ZERO:
             motions.append(("R", angle))
             theta = _rotate(theta, angle)
+            return True
+        return False
 
     for (_, _, direction, length), backwards in zip(segments, reverse):
-        face(normalize_angle(direction + math.pi) if backwards else direction)
-        motions.append(("T", -length if backwards else length))
+        turned = face(normalize_angle(direction + math.pi) if backwards else direction)
+        distance = -length if backwards else length
+        if not turned and motions and motions[-1][0] == "T" and (motions[-1][1] > 0) == (distance > 0):
+            # The same heading (a vertex where the planner split a straight edge): one
+            # translation, the sum of the two.
+            motions[-1] = ("T", motions[-1][1] + distance)
+        else:
+            motions.append(("T", distance))
     face(theta_goal)
     return motions
 

@@ -9,7 +9,7 @@ from typing import Any
 from diskplan.multirobot.drawing import animate_two_robot_plan, two_robot_figure
 from diskplan.multirobot.planner import CHECKS, COOPERATIVE_EXAMPLE, SEARCHES, format_joint_plan
 
-__all__ = ['add_cli_arguments', 'DEFAULT_FIGURE', 'run_demo']
+__all__ = ["add_cli_arguments", "DEFAULT_FIGURE", "run_demo"]
 
 
 # -------------------------------------------------------------- command line

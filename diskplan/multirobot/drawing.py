@@ -19,7 +19,7 @@ import numpy as np
 from diskplan.drawing.cspace import draw_circular_obstacles
 from diskplan.multirobot.planner import TwoRobotGridPlanning
 
-__all__ = ['draw_two_robot_plan', 'draw_two_robot_snapshot', 'two_robot_figure', 'interaction_steps', 'animate_two_robot_plan']
+__all__ = ["draw_two_robot_plan", "draw_two_robot_snapshot", "two_robot_figure", "interaction_steps", "animate_two_robot_plan"]
 
 
 _COLOURS = ("tab:blue", "tab:orange")

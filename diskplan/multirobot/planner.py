@@ -49,7 +49,7 @@ from diskplan.graphs.frontiers import QueueAstar, QueueBFS
 from diskplan.world.obstacles import parse_circular_obstacles
 from diskplan.world.validation import finite_number, workspace
 
-__all__ = ['MAX_GRID_POINTS', 'CHECKS', 'SEARCHES', 'TwoRobotResult', 'TwoRobotGridPlanning', 'format_joint_plan', 'TwoRobotExample', 'cooperative_example_obstacles', 'COOPERATIVE_EXAMPLE']
+__all__ = ["MAX_GRID_POINTS", "CHECKS", "SEARCHES", "TwoRobotResult", "TwoRobotGridPlanning", "format_joint_plan", "TwoRobotExample", "cooperative_example_obstacles", "COOPERATIVE_EXAMPLE"]
 
 
 #: the single-robot moves U in the issue's order, then the wait; as grid steps (di, dj)

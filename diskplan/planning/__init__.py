@@ -1,7 +1,9 @@
-"""The planners' common base: strategy objects, termination, :class:`PlannerResult`.
+"""The planners' common base: strategy objects, termination, :class:`PlannerResult`, and the one planner interface (:class:`Planner`).
 """
-from diskplan.planning.result import PlannerResult, path_length
-from diskplan.planning.strategies import DistanceComputator, EdgeCreator, EuclideanDistanceComputator, StraightEdgeCreator, UniformSampler
-from diskplan.planning.termination import TerminationCondition
 
-__all__ = ['EdgeCreator', 'StraightEdgeCreator', 'DistanceComputator', 'EuclideanDistanceComputator', 'UniformSampler', 'TerminationCondition', 'path_length', 'PlannerResult']
+from diskplan.planning.strategies import EdgeCreator, StraightEdgeCreator, DistanceComputator, EuclideanDistanceComputator, UniformSampler
+from diskplan.planning.termination import TerminationCondition
+from diskplan.planning.result import path_length, PlannerResult
+from diskplan.planning.planner import PlannerSetup, Planner
+
+__all__ = ["EdgeCreator", "StraightEdgeCreator", "DistanceComputator", "EuclideanDistanceComputator", "UniformSampler", "TerminationCondition", "path_length", "PlannerResult", "PlannerSetup", "Planner"]

@@ -10,7 +10,7 @@ from collections.abc import Sequence
 import numpy as np
 import numpy.random  # noqa: F401  (numpy imports it lazily: pay that at import, not in plan())
 
-__all__ = ['path_length', 'PlannerResult']
+__all__ = ["path_length", "PlannerResult"]
 
 
 def path_length(path: Sequence[Sequence[float]]) -> float:

@@ -16,7 +16,7 @@ import numpy.random  # noqa: F401  (numpy imports it lazily: pay that at import,
 from diskplan.geometry.kernels import get_euclidean_distance
 from diskplan.graphs.edge import EdgeStraight
 
-__all__ = ['EdgeCreator', 'StraightEdgeCreator', 'DistanceComputator', 'EuclideanDistanceComputator', 'UniformSampler']
+__all__ = ["EdgeCreator", "StraightEdgeCreator", "DistanceComputator", "EuclideanDistanceComputator", "UniformSampler"]
 
 
 # ----------------------------------------------------------------------------- edges

@@ -8,7 +8,7 @@ import time
 
 import numpy.random  # noqa: F401  (numpy imports it lazily: pay that at import, not in plan())
 
-__all__ = ['TerminationCondition']
+__all__ = ["TerminationCondition"]
 
 
 # ------------------------------------------------------------------------ termination

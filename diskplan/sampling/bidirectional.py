@@ -18,11 +18,12 @@ import numpy as np
 from diskplan.collision.checker import CollisionChecker, stopping_parameters
 from diskplan.collision.disk_set import DiskObstacleSet
 from diskplan.graphs.tree import Tree, TreePair
+from diskplan.planning.planner import Planner
 from diskplan.planning.result import PlannerResult
 from diskplan.planning.strategies import DistanceComputator, EdgeCreator
 from diskplan.planning.termination import TerminationCondition
 
-__all__ = ['rrt_connect']
+__all__ = ["rrt_connect", "RRTConnectPlanner"]
 
 
 #: rrt_connect draws its samples in rounds, of adaptive size within these bounds ...
@@ -474,3 +475,27 @@ class _Grower:
         disk = t.argmin(axis=1)
         first = t[np.arange(len(t)), disk]
         return np.where(first <= 1.0, first, 1.0), disk
+
+
+class RRTConnectPlanner(Planner):
+    """:func:`rrt_connect` behind the one planner interface (its G is both trees)."""
+
+    name = "rrt_connect"
+    label = "RRT-Connect"
+    graph_label = "RRT-Connect trees"
+    summary = "balanced bidirectional RRT with sliding and a dynamic domain"
+    options = ("seed", "tol", "clearance")
+
+    def solve(self, start, goal, termination, rng):
+        s = self.setup
+        return rrt_connect(
+            s.cspace, start, goal, s.edge_creator, s.distance_computator, s.collision_checker,
+            numIt=termination.max_iterations, tol=s.tol, rng=rng, time_limit=termination.time_limit,
+        )
+
+    def no_path_graph(self, start, goal):
+        """Both trees, each holding its root only."""
+        start_tree, goal_tree = Tree(), Tree()
+        start_tree.add_vertex((float(start[0]), float(start[1])))
+        goal_tree.add_vertex((float(goal[0]), float(goal[1])))
+        return TreePair(start_tree, goal_tree)

@@ -18,11 +18,12 @@ import numpy as np
 from diskplan.collision.checker import CollisionChecker, segments_free
 from diskplan.collision.disk_set import DiskObstacleSet
 from diskplan.graphs.components import GraphCC
+from diskplan.planning.planner import Planner
 from diskplan.planning.result import PlannerResult
 from diskplan.planning.strategies import DistanceComputator, EdgeCreator
 from diskplan.planning.termination import TerminationCondition
 
-__all__ = ['ProbabilisticRoadmap', 'PRM_DEFAULT_SAMPLES', 'PRM_DEFAULT_K', 'prm']
+__all__ = ["ProbabilisticRoadmap", "PRM_DEFAULT_SAMPLES", "PRM_DEFAULT_K", "prm", "PRMPlanner"]
 
 
 class _PointCollisions:
@@ -536,3 +537,37 @@ def prm(
     if path:
         result.path_length = float(sum(distance_computator.get_distance(p, q) for p, q in zip(path, path[1:])))
     return graph, path, result
+
+
+class PRMPlanner(Planner):
+    """:func:`prm` behind the one planner interface: the roadmap is built by the first
+    query (from the seed's own generator) and kept for later ones; its G is the roadmap."""
+
+    name = "prm"
+    label = "PRM"
+    graph_label = "roadmap"
+    summary = "probabilistic roadmap searched with A*, kept for later queries"
+    options = ("seed", "clearance")
+
+    def __init__(self, setup):
+        super().__init__(setup)
+        #: the roadmap, made by the first query and kept
+        self.roadmap: ProbabilisticRoadmap | None = None
+
+    def solve(self, start, goal, termination, rng):
+        s = self.setup
+        if self.roadmap is None:
+            # Built once per planner (world and seed fixed), then reused by every query.
+            self.roadmap = ProbabilisticRoadmap(s.cspace, s.collision_checker, rng=np.random.default_rng(s.seed), edge_creator=s.edge_creator)
+        return prm(
+            s.cspace, start, goal, s.edge_creator, s.distance_computator, s.collision_checker,
+            numIt=termination.max_iterations, time_limit=termination.time_limit, roadmap=self.roadmap,
+        )
+
+    def no_path_graph(self, start, goal):
+        """The roadmap's graph as it is (earlier queries built it), else the start alone."""
+        if self.roadmap is not None:
+            return self.roadmap.graph
+        graph = GraphCC()
+        graph.add_vertex((float(start[0]), float(start[1])))
+        return graph

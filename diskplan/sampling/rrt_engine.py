@@ -35,7 +35,7 @@ import numpy as np
 from diskplan.geometry.kernels import segment_offset_distance_sq
 from diskplan.graphs.tree import Tree
 
-__all__ = ['extend_batch', 'extend_one_by_one']
+__all__ = ["extend_batch", "extend_one_by_one"]
 
 
 def _outcomes(start: np.ndarray, alpha: np.ndarray, stop: np.ndarray, distance: np.ndarray, to_goal: np.ndarray, tol: float):

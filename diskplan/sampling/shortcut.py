@@ -17,7 +17,7 @@ import numpy as np
 from diskplan.collision.checker import CollisionChecker, segments_free
 from diskplan.planning.result import path_length
 
-__all__ = ['SHORTCUT_CANDIDATES', 'SHORTCUT_ROUNDS', 'shortcut_path']
+__all__ = ["SHORTCUT_CANDIDATES", "SHORTCUT_ROUNDS", "shortcut_path"]
 
 
 #: shortcut_path: candidate pairs drawn per round, and rounds at most

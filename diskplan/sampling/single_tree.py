@@ -13,12 +13,13 @@ import numpy.random  # noqa: F401  (numpy imports it lazily: pay that at import,
 
 from diskplan.collision.checker import CollisionChecker
 from diskplan.graphs.tree import Tree
+from diskplan.planning.planner import Planner
 from diskplan.planning.result import PlannerResult
 from diskplan.planning.strategies import DistanceComputator, EdgeCreator, UniformSampler
 from diskplan.planning.termination import TerminationCondition
 from diskplan.sampling.rrt_engine import extend_batch, extend_one_by_one
 
-__all__ = ['rrt']
+__all__ = ["rrt", "RRTPlanner"]
 
 
 # ---------------------------------------------------------------------------- planners
@@ -116,3 +117,21 @@ _BATCH_MIN = 8
 _BATCH_MAX = 256
 #: below this many edges, rrt runs its iterations one at a time
 _SEQUENTIAL_BELOW = 32
+
+
+class RRTPlanner(Planner):
+    """:func:`rrt` behind the one planner interface (its G is the tree)."""
+
+    name = "rrt"
+    label = "RRT"
+    graph_label = "RRT tree"
+    summary = "the book's single-tree RRT (LaValle 5.5.3), batched, exact"
+    options = ("pr", "seed", "tol", "clearance")
+
+    def solve(self, start, goal, termination, rng):
+        s = self.setup
+        tree, root, goal_vertex, result = rrt(
+            s.cspace, start, goal, s.edge_creator, s.distance_computator, s.collision_checker,
+            pG=s.pr, numIt=termination.max_iterations, tol=s.tol, rng=rng, time_limit=termination.time_limit,
+        )
+        return tree, (tree.get_path(root, goal_vertex) if goal_vertex is not None else []), result

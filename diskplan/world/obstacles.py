@@ -14,7 +14,7 @@ import numpy as np
 
 from diskplan.world.validation import finite_number
 
-__all__ = ['Obstacle', 'CircularObstacle', 'WorldBoundary2D', 'construct_cspace_obstacle', 'parse_circular_obstacles']
+__all__ = ["Obstacle", "CircularObstacle", "WorldBoundary2D", "construct_cspace_obstacle", "parse_circular_obstacles"]
 
 
 class Obstacle:

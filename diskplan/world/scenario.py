@@ -18,7 +18,7 @@ import os
 from dataclasses import dataclass, field
 from typing import Any
 
-__all__ = ['Scenario', 'COURSE_EXAMPLE', 'load_world', 'save_world']
+__all__ = ["Scenario", "COURSE_EXAMPLE", "load_world", "save_world"]
 
 
 @dataclass

@@ -13,7 +13,7 @@ from collections.abc import Callable, Sequence
 
 import numpy as np
 
-__all__ = ['real_number', 'finite_number', 'workspace', 'configuration']
+__all__ = ["real_number", "finite_number", "workspace", "configuration"]
 
 
 def real_number(value: Any, what: str) -> float:
@@ -57,10 +57,7 @@ def workspace(robot_radius: Any, Xmax: Any, Ymax: Any) -> tuple[float, float, fl
 def configuration(
     q: Any,
     name: str,
-    robot_radius: float,
-    Xmax: float,
-    Ymax: float,
-    obstacles: np.ndarray,
+    world: Any,
     colliding_obstacle: Callable[[Sequence[float]], int | None],
 ) -> tuple[float, ...]:
     """A start or goal configuration (qI / qG), checked: 2 or 3 finite numbers, its position
@@ -69,8 +66,7 @@ def configuration(
     Args:
         q: ``(x, y)`` or ``(x, y, theta)``.
         name: what to call it in messages ("qI", "qG").
-        robot_radius, Xmax, Ymax: as returned by :func:`workspace`.
-        obstacles: (n, 3) array of (x, y, r_o), for the message naming a hit obstacle.
+        world: the :class:`diskplan.world.World` (its planning radius R, box and obstacles).
         colliding_obstacle: the planner's collision test of a position: the index (into
             ``obstacles``) of an obstacle the robot there touches, or None.
 
@@ -87,13 +83,13 @@ def configuration(
     if len(q) not in (2, 3):
         raise ValueError(f"{name} must have 2 entries (x, y) or 3 (x, y, theta), got {len(q)}: {q!r}")
     values = tuple(finite_number(v, f"{name}[{i}]") for i, v in enumerate(q))
-    r = robot_radius
-    for axis, value, size in (("x", values[0], Xmax), ("y", values[1], Ymax)):
+    r, obstacles = world.radius, world.obstacles
+    for axis, value, size in (("x", values[0], world.Xmax), ("y", values[1], world.Ymax)):
         low, high = r, size - r
         if not low <= value <= high:
             raise ValueError(
                 f"{name} {axis} = {value:g} is outside [{low:g}, {high:g}]: a robot of radius "
-                f"{r:g} centred there would leave the workspace [0, {size:g}]"
+                f"{_radius_words(world)} centred there would leave the workspace [0, {size:g}]"
             )
     hit = colliding_obstacle(values)
     if hit is not None:
@@ -102,6 +98,14 @@ def configuration(
         raise ValueError(
             f"{name} = ({values[0]:g}, {values[1]:g}) is in collision with obstacle {hit} "
             f"(x={ox:g}, y={oy:g}, r={orad:g}): the centre is {distance:g} from it, "
-            f"not more than r + r_o = {r + orad:g}"
+            f"not more than {'R' if world.margin else 'r'} + r_o = {r + orad:g}"
+            + (f" (R = r + margin = {r:g})" if world.margin else "")
         )
     return values
+
+
+def _radius_words(world: Any) -> str:
+    """The robot's radius for messages: "0.5", or "0.6 (0.5 plus the margin 0.1)"."""
+    if not world.margin:
+        return f"{world.radius:g}"
+    return f"{world.radius:g} ({world.robot_radius:g} plus the margin {world.margin:g})"
