@@ -115,16 +115,16 @@ class DiskCollisionChecker(CollisionChecker):
         self.bounds = world.bounds
 
     def in_bounds(self, state: Sequence[float]) -> bool:
-        """Whether the centre position lies in the closed box [r, Xmax - r] x [r, Ymax - r]."""
-        (xmin, xmax), (ymin, ymax) = self.bounds
-        return xmin <= state[0] <= xmax and ymin <= state[1] <= ymax
+        """Whether the centre position lies in the closed box [R, Xmax - R] x [R, Ymax - R], exactly."""
+        return self.world.in_box(state)
 
     def colliding_obstacle(self, state: Sequence[float]) -> int | None:
-        """Index (in the caller's obstacle list) of an obstacle the robot at ``state`` touches."""
-        return self.obstacles.colliding_obstacle(state)
+        """Index (in the caller's obstacle list) of an obstacle the robot at ``state``
+        touches or overlaps, decided exactly (:meth:`diskplan.world.World.colliding_obstacle`)."""
+        return self.world.colliding_obstacle(state)
 
     def is_in_collision(self, state: Sequence[float]) -> bool:
-        return not self.in_bounds(state) or self.obstacles.colliding_obstacle(state) is not None
+        return not self.world.in_box(state) or self.world.colliding_obstacle(state) is not None
 
     def is_checking_required(self) -> bool:
         return True

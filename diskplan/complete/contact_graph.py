@@ -27,7 +27,6 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from diskplan.collision.disk_set import DiskObstacleSet
 from diskplan.complete.certificate import WALLS, BarrierCertificate, chain_polygon, far_point, wall_routes
 from diskplan.geometry.grids import grid_index
 from diskplan.geometry.index_arrays import expand_ranges, run_sizes, run_starts, sorted_unique
@@ -688,7 +687,6 @@ def find_barrier(
             collision names the obstacle).
     """
     world = World(robot_radius, Xmax, Ymax, circular_obstacles, margin=margin)
-    collision = DiskObstacleSet.from_world(world).colliding_obstacle
-    start = configuration(qI, "qI", world, collision)
-    goal = configuration(qG, "qG", world, collision)
+    start = configuration(qI, "qI", world, world.colliding_obstacle)
+    goal = configuration(qG, "qG", world, world.colliding_obstacle)
     return ContactGraph(world).barrier(start, goal)

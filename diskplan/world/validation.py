@@ -84,8 +84,8 @@ def configuration(
         raise ValueError(f"{name} must have 2 entries (x, y) or 3 (x, y, theta), got {len(q)}: {q!r}")
     values = tuple(finite_number(v, f"{name}[{i}]") for i, v in enumerate(q))
     r, obstacles = world.radius, world.obstacles
-    for axis, value, size in (("x", values[0], world.Xmax), ("y", values[1], world.Ymax)):
-        low, high = r, size - r
+    for axis, value, size, (low, high) in (("x", values[0], world.Xmax, world.bounds[0]), ("y", values[1], world.Ymax, world.bounds[1])):
+        # The bounds' upper ends are rounded down: the float test is exact.
         if not low <= value <= high:
             raise ValueError(
                 f"{name} {axis} = {value:g} is outside [{low:g}, {high:g}]: a robot of radius "

@@ -8,8 +8,13 @@ the contact graph and the tangent graph read:
   from every obstacle and wall; with m = 0, R = r);
 - the grown (C-space) radii r_o + R, as floats (the exact predicates take the terms r_o
   and R apart, so tangency is decided for the exact sum);
-- the box of centres B = [R, Xmax - R] x [R, Ymax - R] (closed);
+- the box of centres B = [R, Xmax - R] x [R, Ymax - R] (closed), its upper ends rounded
+  down to floats: a float lies in the float box exactly when it lies in B, so comparing
+  floats with the bounds decides the box exactly;
 - the length scale max(Xmax, Ymax).
+
+Whether a position is free (:meth:`World.colliding_obstacle`, :meth:`World.in_box`) is
+decided exactly: floats are rationals, and near-ties are settled in ``Fraction``s.
 """
 
 from __future__ import annotations
@@ -21,10 +26,19 @@ from typing import Any
 
 import numpy as np
 
+from diskplan.geometry.predicates import within_reach
 from diskplan.world.obstacles import parse_circular_obstacles
 from diskplan.world.validation import finite_number, workspace
 
 __all__ = ["World", "planning_radius"]
+
+
+def _difference_down(a: float, b: float) -> float:
+    """The largest float <= a - b exactly (a, b finite floats)."""
+    d = a - b
+    if Fraction(d) > Fraction(a) - Fraction(b):
+        d = math.nextafter(d, -math.inf)
+    return d
 
 
 def planning_radius(robot_radius: float, margin: float) -> float:
@@ -58,7 +72,8 @@ class World:
         centres: (n, 2) view of their centres; obstacle_radii: (n,) view of r_o.
         grown_radii: (n,) float array r_o + R (rounded to nearest; exact tests use the
             terms r_o and R).
-        bounds: ``((R, Xmax - R), (R, Ymax - R))``, the box of centres B (floats).
+        bounds: ``((R, Xmax - R), (R, Ymax - R))``, the box of centres B: floats, the upper
+            ends rounded down (so ``low <= x <= high`` in floats is exact membership).
         scale: max(Xmax, Ymax), the length scale (defaults of clearance and tolerances).
     """
 
@@ -92,7 +107,7 @@ class World:
         self.Xmax, self.Ymax = X, Y
         self.obstacles = obstacles
         self.grown_radii = obstacles[:, 2] + R
-        self.bounds = ((R, X - R), (R, Y - R))
+        self.bounds = ((R, _difference_down(X, R)), (R, _difference_down(Y, R)))
         self.scale = max(X, Y)
 
     @property
@@ -105,6 +120,35 @@ class World:
 
     def __len__(self) -> int:
         return len(self.obstacles)
+
+    def in_box(self, q: Sequence[float]) -> bool:
+        """Whether the centre position ``q`` (floats) lies in the closed box B, exactly."""
+        (xmin, xmax), (ymin, ymax) = self.bounds
+        return xmin <= q[0] <= xmax and ymin <= q[1] <= ymax
+
+    def colliding_obstacle(self, q: Sequence[float]) -> int | None:
+        """The index of the first obstacle whose closed C-space disk holds the position
+        ``q`` ((x, y) floats), decided exactly (|q - c_o| <= r_o + R), or None if none."""
+        n = len(self.obstacles)
+        if n == 0:
+            return None
+        x, y = float(q[0]), float(q[1])
+        with np.errstate(over="ignore", invalid="ignore"):
+            dx = self.obstacles[:, 0] - x
+            dy = self.obstacles[:, 1] - y
+            d2 = dx * dx + dy * dy
+            R2 = self.grown_radii * self.grown_radii
+            # Far outside, whatever the rounding (nan from overflow is not sure: kept).
+            sure_free = d2 > R2 * (1.0 + 1e-12) + 1e-300
+        near = (~sure_free).nonzero()[0]
+        if near.size == 0:
+            return None
+        terms = np.empty((near.size, 2))
+        terms[:, 0] = self.obstacles[near, 2]
+        terms[:, 1] = self.radius
+        hit = within_reach(np.array([x, y]), self.obstacles[near, :2], terms)
+        hits = near[np.asarray(hit, dtype=bool).reshape(-1)]
+        return int(hits[0]) if hits.size else None
 
     def __repr__(self) -> str:
         extra = f", margin={self.margin!r}" if self.margin else ""
