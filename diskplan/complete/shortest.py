@@ -28,6 +28,7 @@ from typing import Any
 import numpy as np
 
 from diskplan.complete.tangent_graph import TangentGraph
+from diskplan.geometry.kernels import segment_offset_distance_sq
 from diskplan.world.world import World
 from diskplan.planning.planner import Planner
 from diskplan.planning.result import PlannerResult, path_length
@@ -225,11 +226,7 @@ class _PolylineChecker:
                 dx = px[s + 1 : e + 1, None] - ax
                 dy = py[s + 1 : e + 1, None] - ay
                 fx, fy = ax - self.cx[None, :], ay - self.cy[None, :]
-                len_sq = dx * dx + dy * dy
-                t = -(fx * dx + fy * dy) / np.where(len_sq > 0.0, len_sq, 1.0)
-                t = np.minimum(np.maximum(t, 0.0), 1.0)
-                ex, ey = fx + t * dx, fy + t * dy
-                bad[s:e] = ~((ex * ex + ey * ey - self.R2[None, :]) > self.margin[None, :]).all(axis=1)
+                bad[s:e] = ~((segment_offset_distance_sq(fx, fy, dx, dy) - self.R2[None, :]) > self.margin[None, :]).all(axis=1)
         return bad_vertices, np.flatnonzero(bad)
 
 

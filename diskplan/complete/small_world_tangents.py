@@ -17,6 +17,7 @@ import numpy as np
 
 from diskplan.complete.angle_intervals import PINCH_ANGLE, TWO_PI, AngleUnion, mod2pi
 from diskplan.geometry.index_arrays import expand_ranges
+from diskplan.geometry.kernels import segment_offset_distance_sq
 
 __all__ = ["DENSE_LIMIT", "SmallWorldTables", "pairs", "all_blocked_intervals", "small_world_tables"]
 
@@ -205,11 +206,7 @@ def small_world_tables(
             seg = live[seg]
             fx, fy = ax[seg] - dcx[k], ay[seg] - dcy[k]
             ddx, ddy = bx[seg] - ax[seg], by[seg] - ay[seg]
-            len_sq = ddx * ddx + ddy * ddy
-            along = -(fx * ddx + fy * ddy) / np.where(len_sq > 0.0, len_sq, 1.0)
-            along = np.minimum(np.maximum(along, 0.0), 1.0)
-            gx_, gy_ = fx + along * ddx, fy + along * ddy
-            hit[seg[gx_ * gx_ + gy_ * gy_ <= graze_sq[k]]] = True
+            hit[seg[segment_offset_distance_sq(fx, fy, ddx, ddy) <= graze_sq[k]]] = True
         ok &= ~hit
     return _tables(n, goal, tests, i[ok], j[ok], alpha[ok], angle_j[ok], ax[ok], ay[ok], bx[ok], by[ok], blo, bhi, bfam)
 

@@ -45,6 +45,7 @@ from diskplan.collision.disk_set import DiskObstacleSet
 from diskplan.complete.angle_intervals import HIDE_MARGIN, PINCH_ANGLE, TWO_PI, in_intervals, mod2pi, staged_hidden, staged_unions
 from diskplan.complete.small_world_tangents import DENSE_LIMIT, small_world_tables
 from diskplan.geometry.index_arrays import expand_ranges
+from diskplan.geometry.kernels import segment_offset_distance_sq
 from diskplan.geometry.predicates import exact_sum_sign, within_reach
 from diskplan.world.world import World
 
@@ -423,11 +424,7 @@ class TangentGraph:
                 seg = rows[seg]
                 fx, fy = ax[seg] - self.cx[disk], ay[seg] - self.cy[disk]
                 ddx, ddy = bx[seg] - ax[seg], by[seg] - ay[seg]
-                len_sq = ddx * ddx + ddy * ddy
-                t = -(fx * ddx + fy * ddy) / np.where(len_sq > 0.0, len_sq, 1.0)
-                t = np.minimum(np.maximum(t, 0.0), 1.0)
-                ex, ey = fx + t * ddx, fy + t * ddy
-                hit = (ex * ex + ey * ey <= self._graze_sq[disk]) & (disk != own_a[seg]) & (disk != own_b[seg])
+                hit = (segment_offset_distance_sq(fx, fy, ddx, ddy) <= self._graze_sq[disk]) & (disk != own_a[seg]) & (disk != own_b[seg])
                 ok[seg[hit]] = False
                 return ok
         near = np.arange(self.n)
@@ -439,12 +436,7 @@ class TangentGraph:
             fy = ay[sl, None] - ky[None, :]
             ddx = (bx[sl] - ax[sl])[:, None]
             ddy = (by[sl] - ay[sl])[:, None]
-            len_sq = ddx * ddx + ddy * ddy
-            t = -(fx * ddx + fy * ddy) / np.where(len_sq > 0.0, len_sq, 1.0)
-            t = np.minimum(np.maximum(t, 0.0), 1.0)
-            ex = fx + t * ddx
-            ey = fy + t * ddy
-            clear = ex * ex + ey * ey - kr2[None, :]
+            clear = segment_offset_distance_sq(fx, fy, ddx, ddy) - kr2[None, :]
             own = (near[None, :] == own_a[sl, None]) | (near[None, :] == own_b[sl, None])
             clear = np.where(own, np.inf, clear)
             ok[sl] &= (clear > 0.0).all(axis=1)

@@ -13,7 +13,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike
 
-__all__ = ["euclidean_distance", "get_euclidean_distance", "nearest_point_on_segment", "point_segment_distance_sq", "segment_offset_distance_sq", "point_segment_distance", "segments_intersect", "segment_segment_distance", "first_contact", "entering_parameter", "timed_min_distance"]
+__all__ = ["euclidean_distance", "get_euclidean_distance", "nearest_point_on_segment", "point_segment_distance_sq", "segment_offset_distance_sq", "segment_offset_projection", "point_segment_distance", "segments_intersect", "segment_segment_distance", "first_contact", "entering_parameter", "timed_min_distance"]
 
 
 def _dot(u: np.ndarray, v: np.ndarray) -> np.ndarray:
@@ -45,16 +45,9 @@ def nearest_point_on_segment(p: ArrayLike, a: ArrayLike, b: ArrayLike) -> tuple[
     """
     a = np.asarray(a, dtype=float)
     d = np.asarray(b, dtype=float) - a
-    t = _segment_parameter(np.asarray(p, dtype=float) - a, d)
+    f = a - np.asarray(p, dtype=float)
+    t = segment_offset_projection(f[..., 0], f[..., 1], d[..., 0], d[..., 1])[0]
     return a + t[..., None] * d, t
-
-
-def _segment_parameter(w: np.ndarray, d: np.ndarray) -> np.ndarray:
-    """Clamped parameter of the projection of offset ``w`` (from a) onto direction ``d``."""
-    len_sq = _dot(d, d)
-    # A zero-length segment: t = 0 (its only point); dividing by 1 keeps this defined.
-    t = _dot(w, d) / np.where(len_sq > 0.0, len_sq, 1.0)
-    return np.minimum(np.maximum(t, 0.0), 1.0)
 
 
 def point_segment_distance_sq(p: ArrayLike, a: ArrayLike, b: ArrayLike) -> np.ndarray:
@@ -65,19 +58,28 @@ def point_segment_distance_sq(p: ArrayLike, a: ArrayLike, b: ArrayLike) -> np.nd
     return segment_offset_distance_sq(f[..., 0], f[..., 1], d[..., 0], d[..., 1])
 
 
-def segment_offset_distance_sq(fx: np.ndarray, fy: np.ndarray, dx: np.ndarray, dy: np.ndarray) -> np.ndarray:
-    """Squared distance from a point c to the segment a -> a + d, from the offset f = a - c.
+def segment_offset_projection(fx: np.ndarray, fy: np.ndarray, dx: np.ndarray, dy: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The nearest point of the segment a -> a + d to a point c, from the offset f = a - c:
+    its parameter t in [0, 1] and the squared distance |f + t d|^2.
 
-    Component-wise and broadcast (x and y parts as separate arrays), so that hot loops can
-    pass (K, 1) segments against (1, n) points, or flat pairs, without stacking.
+    The package's one segment-to-point kernel: every segment-to-disk test calls it (or
+    :func:`segment_offset_distance_sq`). Component-wise and broadcast (x and y parts as
+    separate arrays), so that hot loops can pass (K, 1) segments against (1, n) points,
+    or flat pairs, without stacking. A zero-length segment gives t = 0 (its only point).
     """
     len_sq = dx * dx + dy * dy
-    # A zero-length segment: t = 0 (its only point); dividing by 1 keeps this defined.
+    # Zero length: the numerator is 0 too, and dividing by 1 keeps t = 0 defined.
     t = -(fx * dx + fy * dy) / np.where(len_sq > 0.0, len_sq, 1.0)
     t = np.minimum(np.maximum(t, 0.0), 1.0)
     ex = fx + t * dx
     ey = fy + t * dy
-    return ex * ex + ey * ey
+    return t, ex * ex + ey * ey
+
+
+def segment_offset_distance_sq(fx: np.ndarray, fy: np.ndarray, dx: np.ndarray, dy: np.ndarray) -> np.ndarray:
+    """Squared distance from a point c to the segment a -> a + d, from the offset f = a - c
+    (:func:`segment_offset_projection`'s second part)."""
+    return segment_offset_projection(fx, fy, dx, dy)[1]
 
 
 def point_segment_distance(p: ArrayLike, a: ArrayLike, b: ArrayLike) -> np.ndarray:

@@ -23,7 +23,8 @@ import numpy as np
 
 from diskplan.graphs.edge import EdgeStraight
 from diskplan.graphs.frontiers import get_frontier
-from diskplan.graphs.swath_index import SwathIndex, nearest_segments, segment_projection
+from diskplan.geometry.kernels import segment_offset_projection
+from diskplan.graphs.swath_index import SwathIndex, nearest_segments
 
 __all__ = ["SwathNearest", "Graph"]
 
@@ -331,7 +332,7 @@ class Graph:
             return int(slot[0]), float(t[0]), float(dist_sq[0])
         ea = self._ea[:m]
         eb = self._eb[:m]
-        t, d = segment_projection(ea[:, 0] - qx, ea[:, 1] - qy, eb[:, 0] - ea[:, 0], eb[:, 1] - ea[:, 1])
+        t, d = segment_offset_projection(ea[:, 0] - qx, ea[:, 1] - qy, eb[:, 0] - ea[:, 0], eb[:, 1] - ea[:, 1])
         i = int(d.argmin())
         return i, float(t[i]), float(d[i])
 

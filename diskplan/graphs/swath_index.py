@@ -6,7 +6,7 @@ scans them all in one vectorised pass; for many, a :class:`SwathIndex` (a fine g
 cell lists under a coarse grid of counts) answers each query from the edges near it,
 with an exact stopping rule. Both return, per query point, the nearest edge's slot, the
 parameter t of the nearest point on it (0 at ``ea[slot]``, 1 at ``eb[slot]``) and the
-squared distance; :func:`segment_projection` is the formula they share.
+squared distance; :func:`diskplan.geometry.kernels.segment_offset_projection` is the formula they share.
 """
 
 from __future__ import annotations
@@ -15,10 +15,11 @@ import math
 
 import numpy as np
 
+from diskplan.geometry.kernels import segment_offset_projection
 from diskplan.geometry.grids import grid_cells_on_segments, grid_index
 from diskplan.geometry.index_arrays import expand_ranges, run_sizes, run_starts
 
-__all__ = ["nearest_segments", "segment_projection", "SwathIndex"]
+__all__ = ["nearest_segments", "SwathIndex"]
 
 
 def nearest_segments(ea: np.ndarray, eb: np.ndarray, queries: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -35,25 +36,13 @@ def nearest_segments(ea: np.ndarray, eb: np.ndarray, queries: np.ndarray) -> tup
         q = queries[start : start + rows]
         fx = ea[None, :, 0] - q[:, 0, None]
         fy = ea[None, :, 1] - q[:, 1, None]
-        t, d = segment_projection(fx, fy, dx, dy)
+        t, d = segment_offset_projection(fx, fy, dx, dy)
         best = np.argmin(d, axis=1)
         pick = np.arange(len(q))
         slots[start : start + rows] = best
         ts[start : start + rows] = t[pick, best]
         dist_sq[start : start + rows] = d[pick, best]
     return slots, ts, dist_sq
-
-
-def segment_projection(fx: np.ndarray, fy: np.ndarray, dx: np.ndarray, dy: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Parameter and squared distance of the nearest point of segments a -> a + d to
-    points c, from the offsets f = a - c (component-wise, broadcast)."""
-    len_sq = dx * dx + dy * dy
-    # Zero-length edges do not occur (planners never add them); the floor only keeps this defined.
-    t = -(fx * dx + fy * dy) / np.maximum(len_sq, 1e-300)
-    t = np.minimum(np.maximum(t, 0.0), 1.0)
-    ex = fx + t * dx
-    ey = fy + t * dy
-    return t, ex * ex + ey * ey
 
 
 _BLOCK_OFFSETS = np.array([-1, 0, 1])
@@ -259,7 +248,7 @@ def _improve(ea, eb, queries, owner, slots, best_slot, best_t, best_d) -> None:
     if owner.size == 0:
         return
     origin = ea[slots]
-    t, d = segment_projection(origin[:, 0] - queries[owner, 0], origin[:, 1] - queries[owner, 1], eb[slots, 0] - origin[:, 0], eb[slots, 1] - origin[:, 1])
+    t, d = segment_offset_projection(origin[:, 0] - queries[owner, 0], origin[:, 1] - queries[owner, 1], eb[slots, 0] - origin[:, 0], eb[slots, 1] - origin[:, 1])
     _keep_minimum(owner, slots, t, d, best_slot, best_t, best_d)
 
 

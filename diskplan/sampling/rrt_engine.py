@@ -32,7 +32,7 @@ import math
 
 import numpy as np
 
-from diskplan.geometry.kernels import segment_offset_distance_sq
+from diskplan.geometry.kernels import segment_offset_distance_sq, segment_offset_projection
 from diskplan.graphs.tree import Tree
 
 __all__ = ["extend_batch", "extend_one_by_one"]
@@ -148,9 +148,7 @@ def _parameter_on(start, end, source, points) -> np.ndarray:
     """Parameter of the nearest point to each point on the motion ``source`` names."""
     s = np.maximum(source, 0)
     step = end[s] - start[s]
-    length_sq = np.maximum(step[:, 0] ** 2 + step[:, 1] ** 2, 1e-300)
-    tau = ((points[:, 0] - start[s, 0]) * step[:, 0] + (points[:, 1] - start[s, 1]) * step[:, 1]) / length_sq
-    return np.minimum(np.maximum(tau, 0.0), 1.0)
+    return segment_offset_projection(start[s, 0] - points[:, 0], start[s, 1] - points[:, 1], step[:, 0], step[:, 1])[0]
 
 
 def _lengths(start: np.ndarray, end: np.ndarray, source: np.ndarray) -> np.ndarray:
