@@ -16,11 +16,6 @@ from numpy.typing import ArrayLike
 __all__ = ["euclidean_distance", "get_euclidean_distance", "nearest_point_on_segment", "point_segment_distance_sq", "segment_offset_distance_sq", "segment_offset_projection", "point_segment_distance", "segments_intersect", "segment_segment_distance", "first_contact", "entering_parameter", "timed_min_distance"]
 
 
-def _dot(u: np.ndarray, v: np.ndarray) -> np.ndarray:
-    """Dot product over the last axis (length 2), broadcast over the rest."""
-    return u[..., 0] * v[..., 0] + u[..., 1] * v[..., 1]
-
-
 def euclidean_distance(p: ArrayLike, q: ArrayLike) -> np.ndarray | float:
     """Euclidean distance |p - q| between points of shape (..., 2) (broadcast)."""
     diff = np.asarray(p, dtype=float) - np.asarray(q, dtype=float)
