@@ -23,6 +23,8 @@ from diskplan.planning import Planner, PlannerResult, PlannerSetup, TerminationC
 from diskplan.registry import ALGORITHMS, PLANNERS, get_planner
 from diskplan.sampling import ProbabilisticRoadmap, prm, rrt, rrt_connect, shortcut_path
 from diskplan.world import COURSE_EXAMPLE, Scenario, World, load_world, save_world
+from diskplan.checking import check_path
+from diskplan.random_worlds import random_world
 
 __version__ = "1.0.0"
 
@@ -58,4 +60,6 @@ __all__ = [
     "save_world",
     "shortcut_path",
     "shortest_path",
+    "check_path",
+    "random_world",
 ]

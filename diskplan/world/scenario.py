@@ -6,7 +6,8 @@ The format is that of ``../shared/scenarios``::
      "obstacles": [[3.0, 1.5, 1.12], [2.5, 3.0, 0.5]],
      "qI": [1.0, 1.0, 0.0], "qG": [5.0, 3.0, 0.0], "solvable": true}
 
-``solvable`` and ``note`` are optional. :func:`load_world` checks the file's shape and
+``solvable`` and ``note`` are optional; any further keys are kept in ``Scenario.extra`` and
+written back (:func:`diskplan.random_world` stores its known answer there). :func:`load_world` checks the file's shape and
 raises ``ValueError`` with one line naming the problem; the planner checks the geometry.
 """
 
@@ -50,6 +51,8 @@ class Scenario:
             data["solvable"] = self.solvable
         if self.note:
             data["note"] = self.note
+        for key, value in self.extra.items():
+            data.setdefault(key, value)  # further keys (e.g. a known answer) round-trip
         return data
 
 
