@@ -274,7 +274,7 @@ def _parse(p: Any, violations: list, notes: list, limit: int) -> np.ndarray | No
     if kinds:
         notes.append("not tuples of floats, read as floats: " + ", ".join(sorted(kinds)))
     if headings:
-        which = "every vertex" if len(headings) == len(p) else f"{len(headings)} vertices (first: {headings[0]})"
+        which = "every vertex" if len(headings) == len(p) else f"{len(headings)} of {len(p)} vertices (the first: vertex {headings[0]})"
         notes.append(f"points have 3 entries at {which}: the headings (third entries) are ignored")
     return out
 
@@ -422,16 +422,17 @@ def _collisions(world: World, points: np.ndarray, limit: int) -> tuple[list[Viol
         a, b = starts[i], ends[i]
         t = float(hit_t[j])
         point = (float(a[0] + t * (b[0] - a[0])), float(a[1] + t * (b[1] - a[1])))
+        what = f"obstacle {k} (x {ox:g}, y {oy:g}, r {ro:g})"
         if clearance < 0:
-            verb = f"overlaps obstacle {k} by {-clearance:.3g}"
+            verb = f"overlaps {what} by {-clearance:.3g}"
         elif clearance == 0:
-            verb = f"touches obstacle {k}"
+            verb = f"touches {what}"
         else:
-            verb = f"comes within {clearance:.3g} of obstacle {k}"
+            verb = f"comes within {clearance:.3g} of {what}"
         where = f"vertex 0 {_xy(a)}" if single else f"segment {i} {_xy(a)} -> {_xy(b)}"
         out.append(Violation(
             "collision",
-            f"{where}: the robot {verb} (x {ox:g}, y {oy:g}, r {ro:g}) at {_xy(point)}; it must keep {rule}{_exactly(clearance, margin, True)}",
+            f"{where}: the robot {verb} at {_xy(point)}; it must keep {rule}{_exactly(clearance, margin, True)}",
             segment=None if single else i, vertex=0 if single else None, obstacle=k, clearance=clearance, required=margin, point=point,
         ))
     return out, max(0, hit_seg.size - limit)

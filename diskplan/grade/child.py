@@ -115,7 +115,12 @@ def _send(stream, event):
 
 def _exception(error):
     lines = traceback.format_exception(type(error), error, error.__traceback__)
-    return {"type": type(error).__name__, "message": _short_repr(str(error), 300), "traceback": "".join(lines)[-4000:]}
+    try:
+        message = str(error)
+    except BaseException:
+        message = "<str failed>"
+    message = message if len(message) <= 300 else message[:297] + "..."
+    return {"type": type(error).__name__, "message": message, "traceback": "".join(lines)[-4000:]}
 
 
 class _Obstacle:
@@ -187,14 +192,15 @@ def _draw(G, limit):
     began = time.perf_counter()
     event = {"event": "drawn"}
     try:
-        from matplotlib.figure import Figure
+        from matplotlib.figure import Figure  # the first draw pays for the import
 
         figure = Figure()
         G.draw(figure.add_subplot())
         event["ok"] = True
     except BaseException as error:
         event["ok"] = False
-        event["error"] = f"{type(error).__name__}: {_short_repr(str(error), 300)}"
+        info = _exception(error)
+        event["error"] = f"{info['type']}: {info['message']}"
     finally:
         sys.stdout, sys.stderr = saved
     event["seconds"] = time.perf_counter() - began
@@ -242,14 +248,6 @@ def main(argv):
         ready = {"event": "broken", "reason": f"importing midterm.py raised {info['type']}: {info['message']}", "exception": info}
     finally:
         sys.stdout, sys.stderr = saved
-    if ready["event"] == "ready" and "--draw" in argv:
-        try:
-            import matplotlib
-
-            matplotlib.use("Agg")
-            import matplotlib.figure  # noqa: F401  (its import time is not a draw's)
-        except BaseException as error:
-            notes.append(f"matplotlib unavailable: {type(error).__name__}: {error}")
     ready.update(seconds=time.perf_counter() - began, output=capture.text(), output_chars=capture.total)
     _send(results, ready)
     if ready["event"] != "ready":

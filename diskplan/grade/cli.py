@@ -170,7 +170,7 @@ def _run(args: argparse.Namespace) -> int:
     step = max(1, (len(names) * len(worlds)) // 10)
 
     def progress(name: str, result: WorldResult, done: int, total: int) -> None:
-        if not result.right:
+        if not result.right and result.status != "broken":  # broken: said once, at the end
             say(f"grade: {name}: world {result.index} ({result.world.name}): {result.status}: {result.message}")
         if done % step == 0 or done == total:
             say(f"grade: [{done}/{total}] answers graded")

@@ -26,7 +26,7 @@ from diskplan.checking.path_check import Verdict, check_path
 from diskplan.grade.wire import decode
 from diskplan.random_worlds import GeneratedWorld
 
-__all__ = ["STATUSES", "RIGHT", "WorldResult", "judge", "failed_result"]
+__all__ = ["STATUSES", "RIGHT", "WorldResult", "judge", "failed_result", "answer_text"]
 
 STATUSES = ("ok", "too_long", "missed", "wrong", "invalid", "bad_return", "raised", "timeout", "crashed", "broken")
 #: the statuses that earn a world's points
@@ -119,7 +119,8 @@ def _is_empty(path: Any) -> bool:
     return isinstance(path, (list, tuple)) and len(path) == 0
 
 
-def _answer(world: GeneratedWorld) -> str:
+def answer_text(world: GeneratedWorld) -> str:
+    """The known answer in words: "a path exists (the shortest is L long)" or "no path exists: <the barrier>"."""
     if world.solvable:
         return f"a path exists (the shortest is {world.optimal_length:.6g} long)" if world.optimal_length is not None else "a path exists"
     return f"no path exists: {world.certificate}" if world.certificate is not None else "no path exists"
@@ -147,8 +148,8 @@ def judge(index: int, world: GeneratedWorld, event: dict, *, max_ratio: float | 
         return WorldResult(index, world, "bad_return", "the path is None (the course's answer for no path is [])", notes=notes, **times, **output)
     if _is_empty(path):
         if world.solvable:
-            return WorldResult(index, world, "missed", f"returned [] but {_answer(world)}", notes=notes, **times, **output)
-        return WorldResult(index, world, "ok", f"returned [], right: {_answer(world)}", notes=notes, **times, **output)
+            return WorldResult(index, world, "missed", f"returned [] but {answer_text(world)}", notes=notes, **times, **output)
+        return WorldResult(index, world, "ok", f"returned [], right: {answer_text(world)}", notes=notes, **times, **output)
     verdict = check_path(world, world.qI, world.qG, path)
     notes += verdict.notes
     fields = dict(verdict=verdict, length=verdict.length, points=verdict.points, notes=notes, **times, **output)
@@ -159,7 +160,7 @@ def judge(index: int, world: GeneratedWorld, event: dict, *, max_ratio: float | 
     found = f"{first}" + (f" (and {more} more violation{'s' if more > 1 else ''})" if more > 0 else "")
     if not world.solvable:
         why = found if not verdict.valid else "check_path found no violation: a grader inconsistency, please report it"
-        return WorldResult(index, world, "wrong", f"returned a path but {_answer(world)}; {why}", **fields)
+        return WorldResult(index, world, "wrong", f"returned a path but {answer_text(world)}; {why}", **fields)
     if not verdict.valid:
         return WorldResult(index, world, "invalid", found, **fields)
     optimum = world.optimal_length

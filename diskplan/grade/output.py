@@ -29,6 +29,10 @@ EXIT_USAGE = 2
 EXIT_BROKEN = 3
 
 
+#: G.draw(ax) outcomes that are not a problem
+_DRAW_FINE = ("ok", "skipped", "not checked")
+
+
 def exit_status(submissions: Sequence[SubmissionResult]) -> int:
     """:data:`EXIT_BROKEN` if a submission could not be loaded, else :data:`EXIT_WRONG` if
     any answer is not right, else :data:`EXIT_OK`."""
@@ -55,11 +59,11 @@ def summary_table(submissions: Sequence[SubmissionResult], points_per_world: flo
     """One row per submission: answers per status, draw failures, the length ratio to the
     optimum (median / max over valid paths), time per call (mean / max, s), the score."""
     shown = [s for s in STATUSES if any(s in sub.counts() for sub in submissions)] or ["ok"]
-    header = ["submission", "worlds", *shown, "draw failed", "length/optimum", "seconds", "score"]
+    header = ["submission", "worlds", *shown, "draw problems", "length/optimum", "seconds", "score"]
     rows = []
     for sub in submissions:
         counts = sub.counts()
-        draws = sum(1 for r in sub.results if r.draw not in ("ok", "skipped", "not checked"))
+        draws = sum(1 for r in sub.results if r.draw not in _DRAW_FINE)
         score = points_per_world * counts.get("ok", 0)
         rows.append([sub.name, str(len(sub.results)), *(str(counts.get(s, 0)) for s in shown), str(draws), _ratio_text(sub.results), _time_text(sub.results), f"{score:g} / {points_per_world * len(sub.results):g}"])
     widths = [max(len(h), *(len(r[i]) for r in rows)) if rows else len(h) for i, h in enumerate(header)]
@@ -80,9 +84,10 @@ def failures_text(submissions: Sequence[SubmissionResult], limit: int = 50) -> s
             lines.append(f"{sub.name}: world {r.index} ({r.world.name}): {r.status}: {r.message}")
         if len(bad) > limit:
             lines.append(f"{sub.name}: ... and {len(bad) - limit} more")
-        drawn = [r for r in sub.results if r.draw.startswith(("failed", "timed out", "the process died", "no draw"))]
-        for r in drawn[:5]:
-            lines.append(f"{sub.name}: world {r.index} ({r.world.name}): G.draw(ax): {r.draw}")
+        drawn = [r for r in sub.results if r.draw not in _DRAW_FINE]
+        if drawn:
+            worlds = ", ".join(str(r.index) for r in drawn[:10]) + (", ..." if len(drawn) > 10 else "")
+            lines.append(f"{sub.name}: G.draw(ax) did not work on {len(drawn)} world{'s' if len(drawn) > 1 else ''} ({worlds}): {drawn[0].draw}")
     return "\n".join(lines)
 
 
@@ -129,7 +134,7 @@ def gradescope_json(submission: SubmissionResult, points_per_world: float, run: 
             lines += [f"- {v.message}" for v in r.verdict.violations[:10]]
         if r.notes:
             lines += [f"note: {n}" for n in r.notes]
-        if r.draw not in ("ok", "skipped", "not checked"):
+        if r.draw not in _DRAW_FINE:
             lines.append(f"G.draw(ax): {r.draw}")
         if r.seconds is not None:
             lines.append(f"time: {r.seconds:.3f} s")

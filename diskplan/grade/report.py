@@ -11,11 +11,12 @@ from __future__ import annotations
 
 import os
 import re
+import textwrap
 from collections.abc import Sequence
 
 from diskplan.complete.shortest import shortest_path
 from diskplan.drawing.cspace import draw_plan
-from diskplan.grade.judge import WorldResult
+from diskplan.grade.judge import WorldResult, answer_text
 from diskplan.grade.output import failures_text, summary_table
 from diskplan.grade.runner import SubmissionResult
 from diskplan.random_worlds import GeneratedWorld
@@ -76,15 +77,15 @@ def draw_result(result: WorldResult, submission_name: str, path: str, cache: dic
     args = (world.robot_radius, world.Xmax, world.Ymax, world.obstacles, world.qI, world.qG, None)
     draw_plan(left, *args, points, title=f"{submission_name}: {result.status}", legend="none")
     _mark_violations(left, result)
-    left.legend(loc="upper center", bbox_to_anchor=(0.5, -0.1), ncol=4, fontsize="small", frameon=False)
+    left.legend(loc="upper center", bbox_to_anchor=(0.5, -0.1), ncol=3, fontsize="small", frameon=False)
     if world.solvable:
         optimum = _optimum_path(world, cache)
-        title = f"a path exists: the shortest is {world.optimal_length:.5g} long" if world.optimal_length is not None else "a path exists"
+        title = f"a path exists: the shortest is {world.optimal_length:.5g} long" if world.optimal_length is not None else "a path exists: the shortest"
         draw_plan(right, *args, optimum, title=title, legend="outside", graph_label="tangent graph")
     else:
         draw_plan(right, *args, [], title="no path exists: the proof", legend="outside", certificate=world.certificate)
-    message = result.message if len(result.message) <= 150 else result.message[:147] + "..."
-    figure.suptitle(f"world {result.index}: {world.name}\n{message}", fontsize=10)
+    message = "\n".join(textwrap.wrap(result.message, 140, max_lines=3, placeholder=" ..."))
+    figure.suptitle(f"world {result.index}: {world.name}\n{message}", fontsize=9.5)
     figure.subplots_adjust(left=0.05, right=0.98, top=0.86, bottom=0.2, wspace=0.15)
     figure.savefig(path, dpi=90)
 
@@ -97,8 +98,9 @@ def write_report(folder: str, submissions: Sequence[SubmissionResult], run: dict
     lines = [
         "# Grading report",
         "",
-        f"{len(submissions)} submission(s) x {len(submissions[0].results) if submissions else 0} worlds; "
-        + ", ".join(f"{k} {v}" for k, v in run.items() if k in ("seed", "worlds", "kinds", "time_limit", "obstacles")),
+        f"{len(submissions)} submission(s) x {run.get('worlds')} worlds "
+        + (f"from {run['world_files']}" if run.get("world_files") else f"(seed {run.get('seed')}, kinds {', '.join(run.get('kinds', []))})")
+        + f"; time limit {run.get('time_limit')} s per call; obstacles as {run.get('obstacles')}.",
         "",
         "```",
         summary_table(submissions, points_per_world),
@@ -117,14 +119,18 @@ def write_report(folder: str, submissions: Sequence[SubmissionResult], run: dict
             lines += ["| world | answer | status | what | time (s) |", "| --- | --- | --- | --- | --- |"]
             for r in bad:
                 answer = "path" if r.world.solvable else "no path"
-                seconds = f"{r.seconds:.3g}" if r.seconds is not None else "-"
+                seconds = f"{r.seconds:.3f}" if r.seconds is not None else "-"
                 lines.append(f"| [{r.index}: {r.world.name}](#{_slug(sub.name)}-world-{r.index}) | {answer} | {r.status} | {r.message.replace('|', '/')} | {seconds} |")
             lines.append("")
         for count, r in enumerate(bad):
-            lines += [f'<a id="{_slug(sub.name)}-world-{r.index}"></a>', f"### world {r.index}: {r.world.name} ({r.status})", "", r.world.note, "", f"- {r.message}"]
-            if r.verdict is not None:
-                lines += [f"- {v.message}" for v in r.verdict.violations[:10]]
-            lines += [f"- note: {n}" for n in r.notes]
+            answer = answer_text(r.world)
+            lines += [f'<a id="{_slug(sub.name)}-world-{r.index}"></a>', f"### world {r.index}: {r.world.name} ({r.status})", ""]
+            lines += [f"{r.world.note}. The answer: {answer}." if r.world.note else f"The answer: {answer}.", "", f"**{r.status}**: {r.message}", ""]
+            if r.verdict is not None and r.verdict.violations:
+                hidden = r.verdict.omitted + max(0, len(r.verdict.violations) - 10)
+                lines += ["Violations:", ""] + [f"- {v.message}" for v in r.verdict.violations[:10]] + ([f"- ... and {hidden} more"] if hidden else []) + [""]
+            if r.notes:
+                lines += [f"Note: {n}" for n in r.notes] + [""]
             if r.exception and r.exception.get("traceback"):
                 lines += ["", "```", r.exception["traceback"][-1500:].rstrip(), "```"]
             if r.output_chars:
@@ -136,7 +142,7 @@ def write_report(folder: str, submissions: Sequence[SubmissionResult], run: dict
                 draw_result(r, sub.name, os.path.join(folder, name), cache)
                 lines += ["", f"![world {r.index}]({name})"]
             lines.append("")
-        draws = [r for r in sub.results if r.draw not in ("ok", "skipped", "not checked")]
+        draws = [r for r in sub.results if r.draw not in ("ok", "skipped", "not checked")]  # as output._DRAW_FINE
         if draws:
             lines += ["G.draw(ax) problems:", ""] + [f"- world {r.index}: {r.draw}" for r in draws[:20]] + [""]
     text = failures_text(submissions)

@@ -34,6 +34,8 @@ from diskplan.random_worlds import GeneratedWorld
 
 __all__ = ["GradeOptions", "SubmissionResult", "SubmissionProcess", "grade_submissions", "CHILD_SCRIPT"]
 
+#: seconds a G.draw(ax) may take at least (the first one imports matplotlib)
+DRAW_LIMIT = 30.0
 #: the child's script, run by path (it must not be imported as part of the package)
 CHILD_SCRIPT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "child.py")
 
@@ -120,8 +122,6 @@ class SubmissionProcess:
         self._result_read, result_write = os.pipe()
         self._log = tempfile.TemporaryFile()
         arguments = [options.python, CHILD_SCRIPT, self.folder, str(task_read), str(result_write), str(int(options.memory_mb)), str(int(options.output_limit))]
-        if options.draw:
-            arguments.append("--draw")
         try:
             self.process = subprocess.Popen(
                 arguments, cwd=self.folder, env=_child_environment(), stdin=subprocess.DEVNULL, stdout=self._log, stderr=subprocess.STDOUT,
@@ -282,16 +282,17 @@ def _grade_chunk(folder: str, worlds: Sequence[GeneratedWorld], indices: list[in
             if not options.draw:
                 result.draw = "skipped"
             elif not event.get("graph", {}).get("draw"):
-                result.draw = "no draw method" if "graph" in event else "not checked"
+                result.draw = f"G (a {event['graph'].get('type')}) has no draw method" if "graph" in event else "not checked"
             else:
+                draw_limit = max(options.time_limit, DRAW_LIMIT)  # the first draw imports matplotlib
                 try:
-                    drawn = child.wait_event(options.time_limit + grace)
+                    drawn = child.wait_event(draw_limit + grace)
                     result.draw = "ok" if drawn.get("ok") else f"failed: {drawn.get('error')}"
                 except _Timeout:
                     child.kill()
                     child.close()
                     child = None
-                    result.draw = f"timed out (over {options.time_limit:g} s)"
+                    result.draw = f"timed out (over {draw_limit:g} s)"
                 except _Died:
                     words = child.death()
                     child.close()
