@@ -120,7 +120,7 @@ class Verdict:
             head = f"invalid path: {total} violation{'s' if total != 1 else ''}"
         lines = [head]
         lines += [f"  - {v.message}" for v in self.violations[:20]]
-        hidden = len(self.violations) - 20 + self.omitted
+        hidden = max(0, len(self.violations) - 20) + self.omitted
         if hidden > 0:
             lines.append(f"  ... and {hidden} more")
         lines += [f"  note: {n}" for n in self.notes]
