@@ -365,7 +365,8 @@ def random_world(
             time is replaced by the next derived seed's.
 
     Returns:
-        A :class:`GeneratedWorld`: ``name`` "<kind>-<seed>", ``note`` a sentence describing
+        A :class:`GeneratedWorld`: ``name`` "<kind>-<seed>" (with "-path" or "-nopath" when
+        ``solvable`` asked for one), ``note`` a sentence describing
         it, ``solvable``, ``certificate`` (no path) and ``optimal_length``.
 
     Raises:
@@ -398,8 +399,9 @@ def random_world(
             extra["optimal_length"] = length
         if certificate is not None:
             extra.update(barrier=list(certificate.chain), certificate=str(certificate))
+        suffix = "" if solvable is None else "-path" if solvable else "-nopath"
         return GeneratedWorld(
-            f"{kind}-{seed}", world.robot_radius, world.Xmax, world.Ymax, [tuple(o) for o in world.obstacles.tolist()],
+            f"{kind}-{seed}{suffix}", world.robot_radius, world.Xmax, world.Ymax, [tuple(o) for o in world.obstacles.tolist()],
             qI, qG, certificate is None, note, extra, certificate=certificate,
         )
     raise RuntimeError(f"no {kind} world with solvable={solvable} in {MAX_ATTEMPTS} attempts from seed {seed}")

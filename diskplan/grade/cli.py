@@ -136,6 +136,14 @@ def _check_submissions(paths: Sequence[str]) -> None:
             raise _Usage(f"submission {path!r}: not a folder (give the folder that holds midterm.py)")
 
 
+def _display_names(paths: Sequence[str]) -> list[str]:
+    """The folders' own names where they are distinct, else their paths as given."""
+    names = [os.path.basename(os.path.abspath(p)) for p in paths]
+    if len(set(names)) == len(names):
+        return names
+    return [os.path.normpath(p) for p in paths]
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
@@ -166,7 +174,7 @@ def _run(args: argparse.Namespace) -> int:
         time_limit=args.time_limit, memory_mb=args.memory_limit, draw=not args.no_draw, obstacles_as=args.obstacles,
         worlds_per_child=args.worlds_per_child, max_ratio=args.max_ratio,
     )
-    names = [os.path.normpath(p) for p in args.submissions]
+    names = _display_names(args.submissions)
     step = max(1, (len(names) * len(worlds)) // 10)
 
     def progress(name: str, result: WorldResult, done: int, total: int) -> None:
