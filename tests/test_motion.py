@@ -21,6 +21,7 @@ from hypothesis import strategies as st
 
 from barrier_checker import certificate_problems
 from exact_checker import is_valid_path, path_violations
+from diskplan.testing import random_layouts
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 EXAMPLES = os.path.join(ROOT, "examples")
@@ -233,40 +234,22 @@ def test_one_point_path_is_a_single_rotation(theta_i, theta_g, expected):
 
 
 # ---------------------------------------------------------- planner paths
-def _random_world(rng):
-    r = float(rng.uniform(0.1, 0.4))
-    obstacles = [(float(x), float(y), float(ro)) for x, y, ro in zip(rng.uniform(0, 10, 12), rng.uniform(0, 10, 12), rng.uniform(0.2, 1.0, 12))]
-
-    def free(q):
-        return all(math.hypot(q[0] - x, q[1] - y) > r + ro + 1e-6 for x, y, ro in obstacles)
-
-    while True:
-        qI = (*map(float, rng.uniform(r, 10 - r, 2)), float(rng.uniform(-math.pi, math.pi)))
-        qG = (*map(float, rng.uniform(r, 10 - r, 2)), float(rng.uniform(-math.pi, math.pi)))
-        if free(qI) and free(qG):
-            return r, obstacles, qI, qG
-
-
-def test_plans_of_planner_paths_on_random_worlds():
+@pytest.mark.parametrize("trial, world", list(enumerate(random_layouts(8, seed=5, kinds=("uniform", "forest"), solvable=True))), ids=lambda v: str(v))
+def test_plans_of_planner_paths_on_random_worlds(trial, world):
     from diskplan.motion.motion_plan import apply_motions, motions_from_path
     from diskplan.path_planning import CircularMobileRobotPathPlanning
 
-    rng = np.random.default_rng(5)
-    solved = 0
-    for trial in range(8):
-        r, obstacles, qI, qG = _random_world(rng)
-        planner = CircularMobileRobotPathPlanning(r, 10.0, 10.0, obstacles, seed=trial, max_iterations=20_000, time_limit=5.0)
-        _, p = planner.plan(qI, qG)
-        if not p:
-            continue
-        solved += 1
-        assert is_valid_path(p, r, 10.0, 10.0, obstacles, qI, qG), path_violations(p, r, 10.0, 10.0, obstacles, qI, qG)
-        for reverse in (False, True):
-            motions = motions_from_path(qI, qG, p, allow_reverse=reverse)
-            check_plan(qI, qG, p, motions, reverse_allowed=reverse)
-            end = apply_motions(qI, motions)
-            assert math.hypot(end[0] - qG[0], end[1] - qG[1]) <= POS_TOL and angle_gap(end[2], qG[2]) <= ANG_TOL
-    assert solved >= 4
+    r, X, Y, obstacles = world.planner_arguments()
+    qI, qG = world.qI, world.qG  # with headings
+    planner = CircularMobileRobotPathPlanning(r, X, Y, obstacles, seed=trial, max_iterations=20_000, time_limit=5.0)
+    _, p = planner.plan(qI, qG)
+    assert p, planner.last_result.reason  # a path exists (the layout's known answer)
+    assert is_valid_path(p, r, X, Y, obstacles, qI, qG), path_violations(p, r, X, Y, obstacles, qI, qG)
+    for reverse in (False, True):
+        motions = motions_from_path(qI, qG, p, allow_reverse=reverse)
+        check_plan(qI, qG, p, motions, reverse_allowed=reverse)
+        end = apply_motions(qI, motions)
+        assert math.hypot(end[0] - qG[0], end[1] - qG[1]) <= POS_TOL and angle_gap(end[2], qG[2]) <= ANG_TOL
 
 
 # ---------------------------------------------------------- parameterisation

@@ -33,6 +33,7 @@ from diskplan.sampling.shortcut import shortcut_path
 from diskplan.world.world import World
 from barrier_checker import certificate_problems
 from worlds import RADIUS_KINDS, straight_line_world, wall_world
+from diskplan.testing import random_layouts
 
 COURSE = dict(robot_radius=0.5, xmax=6.0, ymax=5.0, obstacles=[(3.0, 1.5, 1.12), (2.5, 3.0, 0.5)], qI=(1.0, 1.0), qG=(5.0, 3.0))
 #: every world below is solved by every planner well within this (a miss means a bug)
@@ -49,6 +50,13 @@ class _World:
 
     def describe(self):
         return f"{self.name}: r={self.robot_radius} {self.xmax}x{self.ymax} {len(self.obstacles)} obstacles qI={self.qI} qG={self.qG}"
+
+    @classmethod
+    def from_layout(cls, layout):
+        """A layout of diskplan.testing.random_layouts (its answer known) as this record."""
+        world = cls(layout.name, layout.robot_radius, layout.Xmax, layout.Ymax, list(layout.obstacles), layout.qI, layout.qG)
+        world.solvable = layout.solvable
+        return world
 
 
 def course_world():
@@ -365,14 +373,14 @@ def test_shortcut_of_a_witness_is_exact_and_never_longer(seed, radius_kind, gap,
 
 @pytest.mark.parametrize("algorithm", ALGORITHMS)
 def test_shortcut_in_the_planner_reports_both_lengths(algorithm):
-    for seed in range(3):
-        world = forest_world(10 + seed, n=50)
+    for seed, layout in enumerate(random_layouts(4, seed=10, kinds="forest", solvable=None)):
+        world = _World.from_layout(layout)
         plain = _planner(world, algorithm, seed=seed)
         _, p_plain = plain.plan(world.qI, world.qG)
         short = _planner(world, algorithm, seed=seed, shortcut=True)
         _, p = short.plan(world.qI, world.qG)
         if not p_plain:
-            assert p == []
+            assert p == [] and (not world.solvable or algorithm != "shortest")
             continue
         _assert_exact(world, short, p)
         details = short.last_result.details

@@ -260,11 +260,15 @@ def _parse(p: Any, violations: list, notes: list, limit: int) -> np.ndarray | No
                 continue
             if type(v) is not float:
                 kinds.add(f"{type(v).__name__} numbers")
-            value = float(v)
+            try:
+                value = float(v)
+            except (OverflowError, ValueError, TypeError):
+                value = math.nan
             if not math.isfinite(value):
                 problems += 1
                 if problems <= limit:
-                    violations.append(Violation("shape", f"vertex {i}: entry {axis} = {value!r} is not finite", vertex=i))
+                    text = repr(v) if len(repr(v)) <= 40 else repr(v)[:37] + "..."
+                    violations.append(Violation("shape", f"vertex {i}: entry {axis} = {text} is not finite (as a float)", vertex=i))
             elif axis < 2:
                 out[i, axis] = value
         if container != "tuple":

@@ -216,10 +216,16 @@ class SubmissionProcess:
         self._log.close()
 
 
+def _course_configuration(q) -> list[float]:
+    """qI / qG as the course passes them: 3 floats (a heading 0 added to a 2-entry one)."""
+    values = [float(v) for v in q]
+    return values + [0.0] if len(values) == 2 else values
+
+
 def _world_task(index: int, world: GeneratedWorld, options: GradeOptions) -> dict:
     return {
         "op": "plan", "id": index, "draw": options.draw, "obstacles_as": options.obstacles_as,
-        "world": {"robot_radius": world.robot_radius, "Xmax": world.Xmax, "Ymax": world.Ymax, "obstacles": [list(o) for o in world.obstacles], "qI": list(world.qI), "qG": list(world.qG)},
+        "world": {"robot_radius": world.robot_radius, "Xmax": world.Xmax, "Ymax": world.Ymax, "obstacles": [list(o) for o in world.obstacles], "qI": _course_configuration(world.qI), "qG": _course_configuration(world.qG)},
     }
 
 
@@ -276,7 +282,10 @@ def _grade_chunk(folder: str, worlds: Sequence[GeneratedWorld], indices: list[in
                 child = None
                 results.append(failed_result(i, world, "crashed", f"the process died during the call ({words})"))
                 continue
-            result = judge(i, world, event, max_ratio=options.max_ratio)
+            try:
+                result = judge(i, world, event, max_ratio=options.max_ratio)
+            except Exception as error:  # one strange answer must not stop a class's run
+                result = failed_result(i, world, "bad_return", f"the grader could not read the answer ({type(error).__name__}: {error})", seconds=event.get("seconds"))
             if result.seconds is not None and result.seconds > options.time_limit:
                 result = failed_result(i, world, "timeout", f"answered after {result.seconds:.3g} s, over the time limit of {options.time_limit:g} s", seconds=result.seconds, output=result.output, output_chars=result.output_chars)
             if not options.draw:
