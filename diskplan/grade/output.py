@@ -67,8 +67,8 @@ def summary_table(submissions: Sequence[SubmissionResult], points_per_world: flo
         score = points_per_world * counts.get("ok", 0)
         rows.append([sub.name, str(len(sub.results)), *(str(counts.get(s, 0)) for s in shown), str(draws), _ratio_text(sub.results), _time_text(sub.results), f"{score:g} / {points_per_world * len(sub.results):g}"])
     widths = [max(len(h), *(len(r[i]) for r in rows)) if rows else len(h) for i, h in enumerate(header)]
-    lines = ["  ".join(h.ljust(w) for h, w in zip(header, widths)), "  ".join("-" * w for w in widths)]
-    lines += ["  ".join(c.ljust(w) for c, w in zip(row, widths)) for row in rows]
+    lines = ["  ".join(h.ljust(w) for h, w in zip(header, widths)).rstrip(), "  ".join("-" * w for w in widths)]
+    lines += ["  ".join(c.ljust(w) for c, w in zip(row, widths)).rstrip() for row in rows]
     return "\n".join(lines)
 
 
@@ -121,7 +121,8 @@ def _clean(value):
 
 def _world_title(r: WorldResult) -> str:
     answer = "a path exists" if r.world.solvable else "no path exists"
-    return f"world {r.index}: {r.world.name} ({r.world.kind}, {answer})"
+    kind = f"{r.world.kind}, " if r.world.kind else ""
+    return f"world {r.index}: {r.world.name} ({kind}{answer})"
 
 
 def gradescope_json(submission: SubmissionResult, points_per_world: float, run: dict, seconds: float) -> str:
@@ -130,7 +131,7 @@ def gradescope_json(submission: SubmissionResult, points_per_world: float, run: 
     tests = []
     for r in submission.results:
         lines = [f"{r.status}: {r.message}"]
-        if r.verdict is not None and not r.right:
+        if r.verdict is not None and not r.right and len(r.verdict.violations) > 1:
             lines += [f"- {v.message}" for v in r.verdict.violations[:10]]
         if r.notes:
             lines += [f"note: {n}" for n in r.notes]
@@ -145,7 +146,8 @@ def gradescope_json(submission: SubmissionResult, points_per_world: float, run: 
             lines.append(r.exception["traceback"][-1500:])
         tests.append({"name": _world_title(r), "score": points_per_world if r.right else 0.0, "max_score": points_per_world, "output": "\n".join(lines)})
     score = sum(t["score"] for t in tests)
-    head = [f"{sum(1 for r in submission.results if r.right)} of {len(submission.results)} worlds right (seed {run.get('seed')}, time limit {run.get('time_limit')} s per call)"]
+    source = f"worlds from {run['world_files']}" if run.get("world_files") else f"seed {run.get('seed')}"
+    head = [f"{sum(1 for r in submission.results if r.right)} of {len(submission.results)} worlds right ({source}, time limit {run.get('time_limit')} s per call)"]
     if submission.broken:
         head.insert(0, f"The submission could not be graded: {submission.broken}")
     data = {"score": score, "output": "\n".join(head), "execution_time": round(seconds, 3), "visibility": "visible", "tests": tests}
