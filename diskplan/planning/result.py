@@ -23,19 +23,27 @@ def path_length(path: Sequence[Sequence[float]]) -> float:
 
 @dataclass
 class PlannerResult:
-    """What a planning call did.
+    """What a planning call did: the same fields, with the same meaning, for every planner.
 
     Attributes:
         solved: whether a path was found.
-        reason: a sentence: "solved", or which limit stopped the search.
-        iterations: planner iterations (samples) used.
-        seconds: wall-clock time of the call.
-        tree_size: vertices in the tree (or trees, or roadmap).
-        path_length: length of the returned path (0.0 if none).
-        algorithm: the planner's name.
-        details: anything planner-specific (e.g. shortcut lengths).
-        certificate: when no path exists, the proof (a :class:`barrier.BarrierCertificate`:
-            a closed chain of touching C-space obstacles between qI and qG); else None.
+        reason: a sentence: ``"solved"``; ``"no path exists: <the barrier in words>"``
+            (then ``certificate`` is the proof); or the limit that stopped the search
+            (``"iteration limit: ..."``, ``"time limit: ..."``, ending ``"; a path exists"``
+            when the course's class proved that one does).
+        iterations: the planner's iterations used: samples drawn for the sampling
+            planners (rrt, rrt_connect, prm), A* expansions for ``"shortest"``; 0 when the
+            decision alone answered (no path exists).
+        seconds: wall-clock seconds of the call (the decision included).
+        tree_size: the number of vertices of the returned graph G, always
+            ``G.num_vertices()`` (the tree, both trees, the roadmap, or the part of the
+            tangent graph that was built).
+        path_length: the returned path's length (0.0 if none).
+        algorithm: the registered planner's name.
+        details: planner-specific extras (e.g. shortcut lengths, ``decision_seconds``).
+        certificate: when no path exists, the proof (a
+            :class:`diskplan.complete.BarrierCertificate`: a closed chain of touching C-space
+            obstacles and walls between qI and qG); else None.
         optimal_length: the length of the shortest path (the infimum over free paths),
             where the planner knows it (``algorithm="shortest"``); else None.
     """
