@@ -227,3 +227,21 @@ def test_obstacles_may_be_any_iterable():
     empty = parse_circular_obstacles([])
     assert empty.shape == (0, 3) and empty.dtype == float
     assert parse_circular_obstacles(np.zeros((0, 3))).shape == (0, 3)
+
+
+def test_the_fast_parse_of_plain_tuples_agrees_with_the_general_one():
+    # Plain tuples/lists of floats and ints (and float arrays) take a fast path; objects
+    # with .x .y .r and numpy scalars take the general one. Same rows either way.
+    cases = [[(1, 2.5, 3), [-0.0, 1e300, 2.0]], [(0.1, 0.2, 0.3)] * 5, [], [(2**60, 1, 1)]]
+    for rows in cases:
+        fast = parse_circular_obstacles(rows)
+        general = parse_circular_obstacles([Disk(*row) for row in rows])
+        assert fast.dtype == general.dtype == float and fast.shape == general.shape == (len(rows), 3)
+        assert np.array_equal(fast, general) and fast.tolist() == [[float(v) for v in row] for row in rows]
+    assert parse_circular_obstacles(np.array([[1, 2, 3]], dtype=np.float32)).tolist() == [[1.0, 2.0, 3.0]]
+    assert parse_circular_obstacles(np.array([[1, 2, 3]])).tolist() == [[1.0, 2.0, 3.0]]  # ints: the general path
+    # Bad rows still get the general path's messages.
+    _raises(TypeError, [r"obstacle 1", r"\br\b", r"real number"], lambda: parse_circular_obstacles([(1.0, 2.0, 3.0), (1.0, 2.0, True)]))
+    _raises(ValueError, [r"obstacle 0", r"radius", r"positive"], lambda: parse_circular_obstacles(np.array([[1.0, 2.0, 0.0]])))
+    _raises(ValueError, [r"obstacle 0", r"\bx\b", r"finite"], lambda: parse_circular_obstacles([(nan, 2.0, 1.0)]))
+    _raises((TypeError, ValueError), [r"obstacle 0"], lambda: parse_circular_obstacles([(10**400, 2.0, 1.0)]))

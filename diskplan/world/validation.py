@@ -20,7 +20,10 @@ def real_number(value: Any, what: str) -> float:
     """``value`` as a float; ``TypeError`` unless it is a real number (bools excluded)."""
     if isinstance(value, bool) or not isinstance(value, (Real, np.integer, np.floating)):
         raise TypeError(f"{what} must be a real number, got {value!r}")
-    return float(value)
+    try:
+        return float(value)
+    except OverflowError:  # an int (or Fraction) beyond the largest float
+        raise ValueError(f"{what} must be finite, got a number too large for a float (about 10^{len(str(abs(int(value)))) - 1})") from None
 
 
 def finite_number(value: Any, what: str) -> float:
