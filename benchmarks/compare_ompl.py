@@ -4,6 +4,8 @@
     python benchmarks/compare_ompl.py                        # examples/*.json
     python benchmarks/compare_ompl.py ../shared/scenarios/*.json --seeds 5
     python benchmarks/compare_ompl.py W.json --planners rrt shortest --markdown
+    python benchmarks/compare_ompl.py ../shared/scenarios/*.json --forests 150 1500 \
+        --planners rrt rrt_connect shortest --with-constructor    # issue 15's baseline
 
 For each world and each seed 0 .. N-1, every planner pair runs once per side, the two
 sides ALTERNATING (ours first on even seeds, OMPL first on odd ones) so that drift of the
@@ -17,8 +19,8 @@ is skipped with a note):
   second query qG -> qI on the same planner object, after the roadmap exists;
 - ``shortcut``: ``shortcut=True`` vs ``RRT`` followed by ``ss.simplifySolution()``
   (timed together); compare the path lengths and their excess over |qG - qI|;
-- ``shortest``: ``algorithm="shortest"`` (the exact optimum) vs ``RRT``'s time to its
-  first, non-optimal path.
+- ``shortest``: ``algorithm="shortest"`` (the exact optimum), constructor + ``plan()``,
+  vs ``RRT``'s time to its first, non-optimal path (``solve()`` only).
 
 OMPL-only rows (``--planners`` names ``rrtstar``, ``bitstar``; solvable worlds; after the
 pairs of each seed): ``RRTstar`` and ``BITstar`` for ``--anchor-time`` seconds (default 1)
@@ -27,13 +29,26 @@ with an EXACT motion validator (:func:`ompl_side.exact_motion_validator`, a Pyth
 when borderline) and ``PathLengthOptimizationObjective``; they refine until the time is
 up. They anchor the optimal-planning table.
 
-Timing: ours times only ``plan()`` (the constructor is set-up); OMPL times only
-``ss.solve()`` (plus ``simplifySolution()`` for the shortcut pair; ``ss.setup()`` is
-set-up). OMPL is used as a Python user would: ``RealVectorStateSpace(2)`` with bounds
-[r, X - r] x [r, Y - r], a numpy state-validity function over the obstacle arrays, its
+Timing: ours times what a user pays for the ``shortest`` pair, the constructor
+``CircularMobileRobotPathPlanning(..., algorithm="shortest")`` plus ``plan()``, and only
+``plan()`` for the other pairs (the constructor is set-up there), unless
+``--with-constructor``: then constructor + ``plan()`` for every planner of ours (PRM's
+second query is ``plan()`` alone either way: its planner exists already). The
+constructor's and plan()'s seconds are recorded apart in every run, so the table
+"constructor + plan" gives both ratios from one run. OMPL times only ``ss.solve()``
+(plus ``simplifySolution()`` for the shortcut pair; ``ss.setup()`` is set-up). OMPL is
+used as a Python user would: ``RealVectorStateSpace(2)`` with bounds [r, X - r] x
+[r, Y - r], a numpy state-validity function over the obstacle arrays, its
 default (sampled) motion validator except in the anchor rows, start/goal threshold 1e-9,
 ``ou.RNG.setSeed(seed + 1)`` before each run, logging off. ``gc.collect()`` runs before
-each timed call.
+each timed call (before the constructor when it is timed, and not between it and
+``plan()``).
+
+Worlds: the files given (default examples/*.json, or none when forests are asked for)
+and, with ``--forests N ...``, random forests of N obstacles generated here
+(:mod:`forests`: radii uniform in [0.5, 1.5], nominal coverage 25 %, robot radius 0.3,
+qI and qG near opposite corners; seed ``--forest-seed``, default 0), named
+``random_forest_N``. Seeds: ``--seeds`` (default 7).
 
 Every returned path, both sides, goes through :mod:`exact_check` (the benchmark's own
 exact checker): vertices in the box, every segment farther than r + r_o from every
@@ -48,8 +63,8 @@ Before the planner runs:
   ``algorithm="shortest"`` run (seed 0);
 - ``find_barrier(r, X, Y, obstacles, qI, qG)`` timed ``--barrier-repeats`` times
   (median reported; ``gc.collect()`` before each call, as for the planners; one untimed
-  call on the course's example first) on every world, and on ``--held-out N`` random worlds per size of
-  100, 500 and 1500 obstacles that are unsolvable by construction
+  call on the course's example first) on every world, and on ``--held-out N`` random
+  worlds per size of 100, 500 and 1500 obstacles that are unsolvable by construction
   (:mod:`unsolvable_worlds`: a forest plus a closed ring of disks around qG or a wall
   of disks across the box).
 
@@ -61,12 +76,16 @@ Output (stdout; ``--markdown`` for the README), the tables:
    to return ``(G, [])`` against the time limit and how many runs were certified;
 2. path length / optimum: per solvable world, the optimum and every planner row's
    median length / optimum;
-3. optimal planning: ours ``shortest`` vs RRT* and BIT* (exact motion validator):
+3. constructor + plan (rows of ours timed so, solvable worlds): the medians of the
+   constructor, of plan() and of their sum against OMPL's solve(), and both ratios;
+4. polyline economy of ``shortest`` (its untimed seed-0 run, :mod:`polyline_economy`):
+   vertices, motions of ``motions_from_path``, share of the length tolerance used;
+5. optimal planning: ours ``shortest`` vs RRT* and BIT* (exact motion validator):
    lengths / optimum (median and best), exact violations (0 expected), motion checks;
-4. certificates on the worlds marked ``"solvable": false``: find_barrier ms, chain
+6. certificates on the worlds marked ``"solvable": false``: find_barrier ms, chain
    length, check, ``str(cert)``, and what our rrt and OMPL's RRT did there; and the
    held-out worlds per size (target: < 50 ms each);
-5. cost of deciding on solvable worlds: find_barrier ms / our rrt's median plan ms
+7. cost of deciding on solvable worlds: find_barrier ms / our rrt's median plan() ms
    (plan() runs the decision itself; target <= 5 %).
 
 A table without data (a feature the package lacks, OMPL missing) says why. Also a PNG
@@ -102,10 +121,12 @@ import numpy as np  # noqa: E402
 import ompl_side  # noqa: E402
 from certificate_check import certificate_problems  # noqa: E402
 from exact_check import path_violations  # noqa: E402
+from forests import dense_forest  # noqa: E402
+from polyline_economy import economy_row  # noqa: E402
 from diskplan.path_planning import CircularMobileRobotPathPlanning  # noqa: E402
 from tables import (  # noqa: E402
-    anchor_table, certificate_table, decision_cost_table, format_table, held_out_table, length_table, plot_ratios,
-    render, summarize,
+    anchor_table, certificate_table, constructor_table, decision_cost_table, economy_table, format_table, held_out_table,
+    length_table, plot_ratios, render, summarize,
 )
 from unsolvable_worlds import held_out_worlds  # noqa: E402
 from diskplan.world.scenario import COURSE_EXAMPLE, Scenario, load_world  # noqa: E402
@@ -156,6 +177,10 @@ class Record:
     certificate_problems: list[str] = field(default_factory=list)  # from certificate_check
     motion_checks: int = 0  # OMPL with the exact motion validator: checkMotion calls
     decision_seconds: float | None = None  # ours: the exact "is there a path?" inside plan()
+    timed: str = "plan"  # ours: what ``seconds`` is, "plan" or "constructor + plan"; OMPL: "solve"
+    constructor_seconds: float | None = None  # ours: the constructor (measured in every run, timed or not)
+    plan_seconds: float | None = None  # ours: plan() alone
+    motions: int | None = None  # ours, shortest: len(motions_from_path(qI, qG, p))
 
 
 @dataclass
@@ -180,13 +205,21 @@ def default_world_files() -> list[str]:
     return sorted(glob.glob(os.path.join(ROOT, "examples", "*.json")))
 
 
-def load_worlds(paths: Sequence[str]) -> list[Scenario]:
-    """The worlds to benchmark: the files given, else examples/*.json, else the course's example."""
-    files = list(paths) or default_world_files()
-    if not files:
+def load_worlds(paths: Sequence[str], forests: Sequence[int] = (), forest_seed: int = 0) -> list[Scenario]:
+    """The worlds to benchmark: the files given (none given: examples/*.json, unless there
+    are forests; else the course's example), then the random forests of ``forests``
+    obstacles (:func:`forests.dense_forest`)."""
+    files = list(paths) or ([] if forests else default_world_files())
+    if not files and not forests:
         print("no world files given and no examples/*.json: using the course's example", file=sys.stderr)
-        return [COURSE_EXAMPLE]
-    return [load_world(path) for path in files]
+        worlds = [COURSE_EXAMPLE]
+    else:
+        worlds = [load_world(path) for path in files]
+    for n in forests:
+        world = dense_forest(n, forest_seed)
+        print(f"generated {world.name}: {world.note}", file=sys.stderr)
+        worlds.append(world)
+    return worlds
 
 
 def polyline_length(path: Sequence[Sequence[float]]) -> float:
@@ -222,28 +255,43 @@ def certificate_chain(certificate: Any) -> list[Any]:
             for e in getattr(certificate, "chain", [])]
 
 
-def run_ours(world: Scenario, pair: str, seed: int, args: argparse.Namespace) -> list[Record]:
-    """Time this package's ``plan()`` once (twice for PRM: first and second query).
+def times_constructor(pair: str, args: argparse.Namespace) -> bool:
+    """Whether ``seconds`` of our first query is constructor + plan() (else plan() alone)."""
+    return pair == "shortest" or bool(getattr(args, "with_constructor", False))
 
-    Paths go through :mod:`exact_check`, certificates (``last_result.certificate``)
-    through :mod:`certificate_check`.
+
+def run_ours(world: Scenario, pair: str, seed: int, args: argparse.Namespace) -> list[Record]:
+    """Time this package's constructor and ``plan()`` once (PRM: and a second query).
+
+    ``seconds`` is constructor + plan() when :func:`times_constructor` says so (the
+    constructor right after ``gc.collect()``, then plan() at once), else plan() alone
+    (``gc.collect()`` between them); both parts are recorded either way. Paths go through
+    :mod:`exact_check`, certificates (``last_result.certificate``) through
+    :mod:`certificate_check`.
     """
     keywords = dict(PAIRS[pair][0])
+    with_constructor = times_constructor(pair, args)
+    gc.collect()
+    began = time.perf_counter()
     planner = CircularMobileRobotPathPlanning(
         world.robot_radius, world.Xmax, world.Ymax, world.obstacles,
         pr=args.pr, seed=seed, time_limit=args.time_limit,
         max_iterations=args.max_iterations if args.max_iterations else None,
         **keywords,
     )
+    constructor_seconds = time.perf_counter() - began
     queries = [(pair, world.qI, world.qG)]
     if pair == "prm":
         queries.append(("prm query", world.qG, world.qI))
     records = []
-    for row, start, goal in queries:
-        gc.collect()
+    for number, (row, start, goal) in enumerate(queries):
+        first_with_constructor = with_constructor and number == 0
+        if not first_with_constructor:
+            gc.collect()
         began = time.perf_counter()
         _, path = planner.plan(start, goal)
-        seconds = time.perf_counter() - began
+        plan_seconds = time.perf_counter() - began
+        seconds = constructor_seconds + plan_seconds if first_with_constructor else plan_seconds
         solved = bool(path)
         violations = []
         if solved:
@@ -260,20 +308,30 @@ def run_ours(world: Scenario, pair: str, seed: int, args: argparse.Namespace) ->
             getattr(result, "reason", "") if result is not None else "",
             getattr(result, "optimal_length", None), "" if certificate is None else str(certificate), problems,
             decision_seconds=getattr(result, "details", {}).get("decision_seconds"),
+            timed="constructor + plan" if first_with_constructor else "plan",
+            constructor_seconds=constructor_seconds if number == 0 else None, plan_seconds=plan_seconds,
+            motions=economy_row(world, path, None, 1.0)["motions"] if pair == "shortest" and solved else None,
         ))
     return records
 
 
 def find_optima(worlds: Sequence[Scenario], args: argparse.Namespace) -> dict[str, dict[str, Any]]:
     """The exact optimum of every solvable world: ``optimal_length`` of one untimed
-    ``algorithm="shortest"`` run (seed 0), with that run's path length, time and violations."""
+    ``algorithm="shortest"`` run (seed 0), with that run's path length, time, violations
+    and polyline economy (vertices, motions, tolerance used)."""
     optima = {}
+    tolerance = getattr(sys.modules["diskplan.path_planning"], "DEFAULT_LENGTH_TOLERANCE", 1e-3)
     for world in worlds:
         if world.solvable is False:
             continue
         run = run_ours(world, "shortest", 0, args)[0]
+        used = None
+        if run.solved and run.optimal_length:
+            used = (run.length / run.optimal_length - 1.0) / tolerance
         optima[world.name] = {"optimal_length": run.optimal_length, "path_length": run.length,
-                              "seconds": run.seconds, "violations": run.violations, "reason": run.note}
+                              "seconds": run.seconds, "violations": run.violations, "reason": run.note,
+                              "obstacles": len(world.obstacles), "solved": run.solved, "vertices": run.vertices,
+                              "motions": run.motions, "tolerance_used": used, "length_tolerance": tolerance}
         print(f"optimum {world.name}: {run.optimal_length} ({run.seconds:.3f} s"
               + (f", {len(run.violations)} VIOLATION(S)" if run.violations else "") + ")", file=sys.stderr, flush=True)
     return optima
@@ -346,11 +404,22 @@ def row_label(row: str, side: str) -> str:
     return PAIRS[row][2] if side == "ours" else PAIRS[row][3]
 
 
+def labeller(records: Sequence[Record]) -> Callable[[str, str], str]:
+    """:func:`row_label`, with " (ctor + plan)" after our rows whose runs timed constructor + plan()."""
+    timed = {r.row for r in records if r.side == "ours" and r.timed == "constructor + plan"}
+
+    def label(row: str, side: str) -> str:
+        return row_label(row, side) + (" (ctor + plan)" if side == "ours" and row in timed else "")
+
+    return label
+
+
 # ------------------------------------------------------------------------ report
 def report(records: Sequence[Record], worlds: Sequence[Scenario], rows: Sequence[str], optima: dict[str, dict],
            decisions: Sequence[Decision], time_limit: float, anchor_time: float, notes: dict[str, str],
            markdown: bool) -> list[dict[str, Any]]:
     """Print every table (those without data are left out, with a line saying why); return the main table's lines."""
+    row_label = labeller(records)
     table = summarize(records, worlds, rows, time_limit, row_label)
 
     def section(title: str, headers_rows: tuple[list[str], list[list[str]]] | None, why_not: str = "") -> None:
@@ -364,6 +433,11 @@ def report(records: Sequence[Record], worlds: Sequence[Scenario], rows: Sequence
     print(format_table(table, markdown))
     section("path length / optimum", length_table(records, worlds, optima, rows, row_label) if optima else None,
             notes.get("optimum", "no optimum: no shortest run"))
+    section("constructor + plan against OMPL's solve() (medians in ms; both ratios from the same runs)",
+            constructor_table(records, worlds, row_label) if any(r.side == "ompl" for r in records) else None,
+            "no OMPL runs" if not any(r.side == "ompl" for r in records) else "")
+    section("polyline economy of shortest (its untimed seed-0 run)",
+            economy_table(optima, worlds) if optima else None, notes.get("optimum", "no optimum: no shortest run"))
     anchor_rows = [row for row in rows if row in ANCHORS]
     section(f"optimal planning: ours shortest vs OMPL RRT* / BIT* for {anchor_time:g} s, exact motion validator",
             anchor_table(records, worlds, optima, anchor_rows, anchor_time, row_label)
@@ -383,7 +457,12 @@ def report(records: Sequence[Record], worlds: Sequence[Scenario], rows: Sequence
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(description="Benchmark this package's planners against OMPL's on world files.")
     parser.add_argument("worlds", nargs="*", metavar="WORLD.json", help="world files (default: examples/*.json)")
-    parser.add_argument("--seeds", type=int, default=5, help="seeds per world and planner (default 5)")
+    parser.add_argument("--seeds", type=int, default=7, help="seeds per world and planner (default 7)")
+    parser.add_argument("--forests", type=int, nargs="*", default=[], metavar="N",
+                        help="also random forests of N obstacles, generated here (e.g. --forests 150 1500; see forests.py)")
+    parser.add_argument("--forest-seed", type=int, default=0, help="seed of the random forests (default 0)")
+    parser.add_argument("--with-constructor", action="store_true",
+                        help="time constructor + plan() for every planner of ours (default: for shortest only)")
     parser.add_argument("--time-limit", type=float, default=10.0, help="seconds per planning call, both sides (default 10)")
     parser.add_argument("--max-iterations", type=int, default=None,
                         help="our planner's iteration limit (default: the planner's own; 0: none)")
@@ -417,7 +496,7 @@ def replay(args: argparse.Namespace) -> int:
     records = [Record(**r) for r in saved["runs"]]
     decisions = [Decision(**d) for d in saved.get("decisions", [])]
     try:
-        worlds = load_worlds(saved.get("world_files", old["worlds"]))
+        worlds = load_worlds(saved.get("world_files", old["worlds"]), old.get("forests") or [], int(old.get("forest_seed", 0)))
     except ValueError as error:
         raise SystemExit(f"error: {error}") from None
     rows = list(dict.fromkeys(r.row for r in records))
@@ -440,8 +519,10 @@ def main(argv: Sequence[str] | None = None) -> int:
         raise SystemExit("error: --held-out must be >= 0 and --barrier-repeats >= 1")
     if args.max_iterations is None:
         args.max_iterations = getattr(sys.modules["diskplan.path_planning"], "DEFAULT_MAX_ITERATIONS", 200_000)
+    if any(n < 1 for n in args.forests):
+        raise SystemExit("error: --forests takes positive obstacle counts")
     try:
-        worlds = load_worlds(args.worlds)
+        worlds = load_worlds(args.worlds, args.forests, args.forest_seed)
     except ValueError as error:
         raise SystemExit(f"error: {error}") from None
     notes: dict[str, str] = {}
@@ -530,7 +611,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         print("\n(OMPL not installed: no ratios)")
     if args.json:
         with open(args.json, "w", encoding="utf-8") as handle:
-            json.dump({"args": vars(args), "world_files": [os.path.abspath(p) for p in (args.worlds or default_world_files())],
+            json.dump({"args": vars(args), "world_files": [os.path.abspath(p) for p in (args.worlds or ([] if args.forests else default_world_files()))],
                        "runs": [asdict(r) for r in records], "optima": optima,
                        "decisions": [asdict(d) for d in decisions],
                        "held_out": [w.extra["held_out"] for w in held_out], "notes": notes, "table": table},

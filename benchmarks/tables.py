@@ -16,6 +16,7 @@ from collections.abc import Callable, Sequence
 __all__ = [
     "summarize", "format_table", "render", "plot_ratios", "LIMIT_SLACK",
     "length_table", "anchor_table", "certificate_table", "held_out_table", "decision_cost_table",
+    "constructor_table", "economy_table",
 ]
 
 #: an unsolvable world must return within the time limit plus this fraction
@@ -232,6 +233,57 @@ def anchor_table(records: Sequence[Any], worlds: Sequence[Any], optima: dict[str
     return headers, out
 
 
+# ------------------------------------------------------- constructor + plan, economy
+def constructor_table(records: Sequence[Any], worlds: Sequence[Any], label: Label) -> tuple[list[str], list[list[str]]]:
+    """Per solvable world and pair whose runs of ours timed constructor + plan(): the medians
+    (ms) of our constructor, of plan() and of their sum (each median over the same runs),
+    OMPL's median solve(), and the ratios (constructor + plan) / OMPL and plan / OMPL.
+    Unsolved runs count with their time (as in the main table)."""
+    headers = ["world", "obstacles", "ours", "OMPL", "solved ours / OMPL", "ctor ms", "plan ms", "ctor + plan ms",
+               "OMPL solve ms", "(ctor + plan) / OMPL", "plan / OMPL", "(ctor + plan) / OMPL <= 1"]
+    out = []
+    for world in worlds:
+        if not _solvable(world):
+            continue
+        for row in dict.fromkeys(r.row for r in records):
+            ours = [r for r in records if r.world == world.name and r.row == row and r.side == "ours"
+                    and getattr(r, "timed", "plan") == "constructor + plan"]
+            ompl = [r for r in records if r.world == world.name and r.row == row and r.side == "ompl"]
+            if not ours or not ompl:
+                continue
+            ctor = _ms([r.constructor_seconds for r in ours])
+            plan = _ms([r.plan_seconds for r in ours])
+            total = _ms([r.seconds for r in ours])
+            theirs = _ms([r.seconds for r in ompl])
+            ratio = total / theirs if theirs > 0 else math.nan
+            out.append([
+                world.name, str(len(world.obstacles)), label(row, "ours"), label(row, "ompl"),
+                f"{sum(r.solved for r in ours)}/{len(ours)} / {sum(r.solved for r in ompl)}/{len(ompl)}",
+                fmt(ctor, 3), fmt(plan, 3), fmt(total, 3), fmt(theirs, 3), fmt(ratio, 3),
+                fmt(plan / theirs if theirs > 0 else math.nan, 3), "" if math.isnan(ratio) else ("yes" if ratio <= 1 else "NO"),
+            ])
+    return headers, out
+
+
+def economy_table(optima: dict[str, dict], worlds: Sequence[Any]) -> tuple[list[str], list[list[str]]]:
+    """Polyline economy of shortest's optimum run per solvable world: vertices, motions of
+    ``motions_from_path``, and (length / optimum - 1) / length_tolerance."""
+    headers = ["world", "obstacles", "optimum", "path length", "vertices", "motions", "tolerance used"]
+    out = []
+    for world in worlds:
+        o = optima.get(world.name)
+        if not o or "vertices" not in o:
+            continue
+        if not o.get("solved"):
+            out.append([world.name, str(len(world.obstacles)), "-", "no path", "-", "-", "-"])
+            continue
+        used = o.get("tolerance_used")
+        out.append([world.name, str(len(world.obstacles)), f"{o['optimal_length']:.9g}", f"{o['path_length']:.9g}",
+                    str(o["vertices"]), str(o["motions"]),
+                    "-" if used is None else f"{100 * used:.1f} % of {o['length_tolerance']:g}"])
+    return headers, out
+
+
 # ------------------------------------------------------------- deciding "no path"
 def _ms(seconds: Sequence[float]) -> float:
     return 1000.0 * median(seconds)
@@ -318,7 +370,7 @@ def decision_cost_table(decisions: Sequence[Any], records: Sequence[Any]) -> tup
         if d.held_out or d.solvable is False:
             continue
         runs = [r for r in records if r.world == d.world and r.row == "rrt" and r.side == "ours"]
-        ours = [r.seconds for r in runs]
+        ours = [r.plan_seconds if getattr(r, "plan_seconds", None) is not None else r.seconds for r in runs]
         inside = [r.decision_seconds for r in runs if getattr(r, "decision_seconds", None) is not None]
         decision_ms, plan_ms = _ms(inside if inside else d.seconds), _ms(ours)
         share = decision_ms / plan_ms if ours and plan_ms > 0 else math.nan
@@ -369,7 +421,7 @@ def plot_ratios(table: Sequence[dict[str, Any]], target: str, seeds: int) -> boo
     ax.axhline(1.0, color="k", linewidth=1)
     ax.set_xticks(range(len(worlds)))
     ax.set_xticklabels(worlds, rotation=20, ha="right")
-    ax.set_ylabel("median plan time, ours / OMPL (log)")
+    ax.set_ylabel("median time, ours / OMPL (log)\nours: plan(), or constructor + plan\nwhere the legend says so", fontsize=8)
     ax.set_title(f"Below 1: this package is faster (median of {seeds} seeds per side)")
     ax.legend(fontsize=8)
     fig.tight_layout()
