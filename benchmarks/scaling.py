@@ -1,11 +1,15 @@
 #!/usr/bin/env python3
-"""How this package's RRT scales: tree size, obstacle count, drawing, memory.
+"""How this package scales: the RRT (tree size, obstacle count, drawing, memory) and the
+exact shortest path (obstacle count).
 
-    python benchmarks/scaling.py                       # every part, default sizes
+    python benchmarks/scaling.py                       # the four RRT parts, default sizes
     python benchmarks/scaling.py --parts tree draw     # some parts
     python benchmarks/scaling.py --max-tree 20000 --obstacle-counts 30 300 3000
+    python benchmarks/scaling.py --parts shortest      # algorithm="shortest", 100 ... 30 000 obstacles
+    python benchmarks/scaling.py --parts shortest --shortest-counts 100 1000 --shortest-seeds 1
 
-Parts (``--parts``, default all):
+Parts (``--parts``, default tree obstacles draw memory; ``shortest`` only when named,
+it takes about 10 minutes at the default sizes):
 
 - ``tree``: per-iteration cost against tree size. The planner explores a 100 x 100
   world whose goal is enclosed by a ring of overlapping obstacles (unreachable, so the
@@ -31,6 +35,22 @@ Parts (``--parts``, default all):
 - ``memory``: ``tracemalloc`` peak of one ``plan()`` call against tree size (runs of
   1/100, 1/10 and all of the tree part's largest iteration count); bytes per vertex
   should stay flat if memory grows linearly.
+- ``shortest``: ``algorithm="shortest"`` against obstacle count (issue 15): the random
+  forests of :mod:`forests` (radii uniform in [0.5, 1.5], nominal coverage 25 %, robot
+  radius 0.3, qI = (1, 1), qG = (L - 1, L - 1)), n = ``--shortest-counts`` (default 100,
+  300, 1 000, 3 000, 10 000, 30 000), world seeds 0 .. ``--shortest-seeds`` - 1 (default
+  3). Each (n, seed) runs in a child process of its own (``sys.executable`` on this
+  script): one untimed warm-up on the course's example, then the constructor, ``plan()``
+  (time limit ``--shortest-time-limit``, default 600 s) and ``find_barrier`` (median of
+  ``--barrier-repeats``, default 3) are timed with ``gc.collect()`` before each; circles
+  opened and segment tests come from ``last_result.details``; memory is the child's
+  peak resident set, ``resource.getrusage(RUSAGE_SELF).ru_maxrss`` read in the child
+  (the number RUSAGE_CHILDREN would give the parent for that child alone) just after
+  ``plan()``, beside the same reading just before the constructor (the interpreter, the
+  imports, the warm-up and the world). The path is checked exactly afterwards. Per n:
+  medians over the seeds; the growth exponents from ``--fit-from`` (default 1 000) up
+  are least-squares slopes on log-log of the medians. Table and log-log plot
+  (docs/scaling_shortest.png).
 
 Everything is deterministic given the seeds (the timings, of course, are not).
 """
@@ -42,7 +62,9 @@ import gc
 import json
 import math
 import os
+import resource
 import statistics
+import subprocess
 import sys
 import time
 import tracemalloc
@@ -61,7 +83,11 @@ from exact_check import path_violations, segment_collisions  # noqa: E402
 from diskplan.path_planning import CircularMobileRobotPathPlanning  # noqa: E402
 from diskplan.world.scenario import Scenario, save_world  # noqa: E402
 
-PARTS = ("tree", "obstacles", "draw", "memory")
+PARTS = ("tree", "obstacles", "draw", "memory", "shortest")
+#: the parts run when --parts is not given (shortest takes about 10 minutes)
+DEFAULT_PARTS = ("tree", "obstacles", "draw", "memory")
+#: obstacle counts of the shortest part
+SHORTEST_COUNTS = (100, 300, 1000, 3000, 10000, 30000)
 #: obstacles per unit area of the random forests
 FOREST_DENSITY = 0.08
 FOREST_RADII = (0.2, 0.8)
@@ -431,10 +457,150 @@ def part_memory(args: argparse.Namespace, results: dict[str, Any]) -> None:
                   f"{r['retained_bytes'] / 2**20:.2f}", f"{r['peak_bytes_per_vertex']:.0f}"] for r in rows], args.markdown)
 
 
+# ----------------------------------------------------------------- the shortest part
+def _max_rss_mib() -> float:
+    """This process's peak resident set so far (ru_maxrss: KiB on Linux, bytes on macOS)."""
+    peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    return peak / (2 ** 20 if sys.platform == "darwin" else 2 ** 10)
+
+
+def shortest_child(n: int, seed: int, attempt: int, time_limit: float, repeats: int) -> dict[str, Any]:
+    """One measurement of the shortest part, in the child process (see the module's docstring)."""
+    from diskplan.complete.contact_graph import find_barrier
+    from diskplan.world.scenario import COURSE_EXAMPLE
+    from forests import dense_forest
+
+    w = COURSE_EXAMPLE  # warm-up: first calls pay one-off costs
+    CircularMobileRobotPathPlanning(w.robot_radius, w.Xmax, w.Ymax, w.obstacles, algorithm="shortest").plan(w.qI, w.qG)
+    find_barrier(w.robot_radius, w.Xmax, w.Ymax, w.obstacles, w.qI, w.qG)
+    world = dense_forest(n, seed, attempt=attempt)
+    gc.collect()
+    rss_before = _max_rss_mib()
+    began = time.perf_counter()
+    planner = CircularMobileRobotPathPlanning(world.robot_radius, world.Xmax, world.Ymax, world.obstacles,
+                                              algorithm="shortest", time_limit=time_limit, seed=0)
+    constructed = time.perf_counter()
+    _, path = planner.plan(world.qI, world.qG)
+    planned = time.perf_counter()
+    rss_plan = _max_rss_mib()
+    result = planner.last_result
+    details = result.details
+    del planner, _
+    barrier = []
+    for _ in range(repeats):
+        gc.collect()
+        start = time.perf_counter()
+        certificate = find_barrier(world.robot_radius, world.Xmax, world.Ymax, world.obstacles, world.qI, world.qG)
+        barrier.append(time.perf_counter() - start)
+    violations = path_violations(path, world.robot_radius, world.Xmax, world.Ymax, world.obstacles, world.qI, world.qG) if path else []
+    return {"n": n, "seed": seed, "attempt": attempt, "side": world.Xmax, "solved": bool(path), "reason": result.reason,
+            "constructor_seconds": constructed - began, "plan_seconds": planned - constructed,
+            "find_barrier_seconds": statistics.median(barrier), "find_barrier_all": barrier,
+            "barrier_found": certificate is not None,
+            "circles_opened": details.get("circles_opened"), "segment_tests": details.get("segment_tests"),
+            "segments": details.get("segments"), "arcs": details.get("arcs"), "expansions": result.iterations,
+            "optimal_length": result.optimal_length, "path_length": result.path_length, "vertices": len(path),
+            "violations": len(violations), "rss_before_mib": rss_before, "peak_rss_mib": rss_plan,
+            "peak_rss_end_mib": _max_rss_mib()}
+
+
+def growth_exponent(xs: Sequence[float], ys: Sequence[float]) -> float:
+    """The least-squares slope of log(y) on log(x) (NaN for fewer than two points)."""
+    points = [(math.log(x), math.log(y)) for x, y in zip(xs, ys) if x > 0 and y and y > 0]
+    if len(points) < 2:
+        return math.nan
+    lx, ly = np.array(points).T
+    return float(np.polyfit(lx, ly, 1)[0])
+
+
+def part_shortest(args: argparse.Namespace, results: dict[str, Any]) -> None:
+    from forests import dense_forest, dense_forest_side
+
+    rows = []
+    for n in args.shortest_counts:
+        runs = []
+        for seed in range(args.shortest_seeds):
+            attempt = dense_forest(n, seed).extra["attempt"]  # the decision runs here, not in the measured child
+            command = [sys.executable, os.path.abspath(__file__), "--shortest-child", str(n), str(seed), str(attempt),
+                       repr(args.shortest_time_limit), str(args.barrier_repeats)]
+            done = subprocess.run(command, capture_output=True, text=True, check=False)
+            if done.returncode != 0:
+                raise SystemExit(f"error: the child for n={n}, seed={seed} failed:\n{done.stderr}")
+            run = json.loads(done.stdout.strip().splitlines()[-1])
+            runs.append(run)
+            log(f"shortest: n={n} seed {seed} (draw {attempt}): {'solved' if run['solved'] else run['reason']}, constructor "
+                f"{run['constructor_seconds']:.3f} s, plan {run['plan_seconds']:.3f} s, find_barrier {run['find_barrier_seconds']:.3f} s, "
+                f"{run['circles_opened']} circles opened, peak RSS {run['peak_rss_mib']:.0f} MiB"
+                + (f", {run['violations']} VIOLATION(S)" if run["violations"] else ""))
+
+        def med(key: str, group: list = runs) -> float:
+            values = [r[key] for r in group if r[key] is not None]
+            return statistics.median(values) if values else math.nan
+
+        rows.append({"n": n, "side": dense_forest_side(n), "runs": len(runs), "solved": sum(r["solved"] for r in runs),
+                     "violations": sum(1 for r in runs if r["violations"]),
+                     "constructor_seconds": med("constructor_seconds"), "plan_seconds": med("plan_seconds"),
+                     "find_barrier_seconds": med("find_barrier_seconds"), "circles_opened": med("circles_opened"),
+                     "segment_tests": med("segment_tests"), "peak_rss_mib": med("peak_rss_mib"),
+                     "max_peak_rss_mib": max(r["peak_rss_mib"] for r in runs), "rss_before_mib": med("rss_before_mib"),
+                     "ms_per_circle": statistics.median(1e3 * r["plan_seconds"] / r["circles_opened"] for r in runs
+                                                        if r["circles_opened"]) if any(r["circles_opened"] for r in runs) else math.nan,
+                     "per_run": runs})
+    fit = [r for r in rows if r["n"] >= args.fit_from]
+    exponents = {key: growth_exponent([r["n"] for r in fit], [r[key] for r in fit])
+                 for key in ("plan_seconds", "constructor_seconds", "find_barrier_seconds", "circles_opened", "ms_per_circle",
+                             "peak_rss_mib")}
+    results["shortest"] = {"rows": rows, "fit_from": args.fit_from, "fit_points": [r["n"] for r in fit], "exponents": exponents}
+    print_table(f"algorithm='shortest' against obstacle count (random forests: radii 0.5-1.5, nominal coverage 25 %, robot r 0.3, "
+                f"corners to corners; median of {args.shortest_seeds} world seed(s); each run in a child process)",
+                ["obstacles", "box side", "solved/runs", "constructor s", "plan s", "find_barrier s", "circles opened",
+                 "plan ms / circle", "segment tests", "peak RSS MiB", "RSS before constructor MiB", "runs w/ violations"],
+                [[str(r["n"]), f"{r['side']:.1f}", f"{r['solved']}/{r['runs']}", f"{r['constructor_seconds']:.3g}",
+                  f"{r['plan_seconds']:.3g}", f"{r['find_barrier_seconds']:.3g}", f"{r['circles_opened']:.0f}",
+                  f"{r['ms_per_circle']:.3g}", f"{r['segment_tests']:.0f}", f"{r['peak_rss_mib']:.0f}",
+                  f"{r['rss_before_mib']:.0f}", str(r["violations"])] for r in rows], args.markdown)
+    names = {"plan_seconds": "plan()", "constructor_seconds": "constructor", "find_barrier_seconds": "find_barrier",
+             "circles_opened": "circles opened", "ms_per_circle": "plan time per circle opened", "peak_rss_mib": "peak RSS"}
+    where = f"n = {', '.join(str(n) for n in results['shortest']['fit_points'])}"
+    print(f"\ngrowth exponents (least squares on log-log of the medians, {where}):")
+    for key, value in exponents.items():
+        print(f"  {names[key]}: " + (f"n^{value:.2f}" if not math.isnan(value) else "- (fewer than two counts from --fit-from up)"))
+    if args.plot_dir and rows:
+        plt = _figure()
+        fig, (ax, ax_right) = plt.subplots(1, 2, figsize=(11, 4.4))
+        counts = [r["n"] for r in rows]
+        for key, style in (("plan_seconds", "o-"), ("constructor_seconds", "s--"), ("find_barrier_seconds", "^:")):
+            ax.loglog(counts, [r[key] for r in rows], style, label=names[key])
+        if len(fit) >= 2:
+            lx = np.log([r["n"] for r in fit])
+            slope, intercept = np.polyfit(lx, np.log([r["plan_seconds"] for r in fit]), 1)
+            xs = np.array([fit[0]["n"], fit[-1]["n"]], dtype=float)
+            ax.loglog(xs, np.exp(intercept) * xs ** slope, "-", color="gray", alpha=0.6, linewidth=4,
+                      label=f"plan() fit from {args.fit_from}: n^{slope:.2f}")
+        ax.set_xlabel("obstacles (box side grows as sqrt(n))")
+        ax.set_ylabel("seconds (median over world seeds)")
+        ax.set_title("algorithm='shortest': time vs obstacle count")
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(fontsize=8)
+        ax_right.loglog(counts, [r["circles_opened"] for r in rows], "o-", color="tab:green", label="circles opened")
+        ax_right.loglog(counts, [r["peak_rss_mib"] for r in rows], "s-", color="tab:purple", label="peak RSS (MiB)")
+        ax_right.loglog(counts, [r["ms_per_circle"] for r in rows], "^-", color="tab:red", label="plan ms per circle opened")
+        ax_right.set_xlabel("obstacles")
+        ax_right.set_title("work, memory and cost per opening")
+        ax_right.grid(True, which="both", alpha=0.3)
+        ax_right.legend(fontsize=8)
+        fig.tight_layout()
+        target = os.path.join(args.plot_dir, "scaling_shortest.png")
+        fig.savefig(target, dpi=110)
+        plt.close(fig)
+        log(f"saved {target}")
+
+
 # --------------------------------------------------------------------------- main
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(description="Scaling measurements of this package's RRT.")
-    parser.add_argument("--parts", nargs="+", choices=PARTS, default=list(PARTS), help="which parts to run (default all)")
+    parser.add_argument("--parts", nargs="+", choices=PARTS, default=list(DEFAULT_PARTS),
+                        help="which parts to run (default: tree obstacles draw memory; shortest only when named)")
     parser.add_argument("--max-tree", type=int, default=100_000, help="largest tree size for tree/draw/memory (default 1e5)")
     parser.add_argument("--obstacle-counts", type=int, nargs="+", default=[30, 300, 3000, 30000],
                         help="obstacle counts of the random forests (default 30 300 3000 30000)")
@@ -444,17 +610,33 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--world-seed", type=int, default=0, help="seed of the generated worlds (default 0)")
     parser.add_argument("--plot-dir", default=os.path.join(ROOT, "docs"), help="where the PNGs go (default docs/; '' for none)")
     parser.add_argument("--save-worlds", metavar="DIR", help="also write the generated forests as world JSON files there")
+    parser.add_argument("--shortest-counts", type=int, nargs="+", default=list(SHORTEST_COUNTS),
+                        help="obstacle counts of the shortest part (default 100 300 1000 3000 10000 30000)")
+    parser.add_argument("--shortest-seeds", type=int, default=3, help="world seeds per count in the shortest part (default 3)")
+    parser.add_argument("--shortest-time-limit", type=float, default=600.0,
+                        help="the planner's time_limit in the shortest part (default 600 s)")
+    parser.add_argument("--barrier-repeats", type=int, default=3, help="timed find_barrier calls per run, median (default 3)")
+    parser.add_argument("--fit-from", type=int, default=1000,
+                        help="the growth exponents use the counts from this one up (default 1000)")
     parser.add_argument("--markdown", action="store_true", help="print the tables as Markdown")
     parser.add_argument("--json", metavar="FILE", help="also write every measurement as JSON there")
+    parser.add_argument("--shortest-child", nargs=5, metavar=("N", "SEED", "ATTEMPT", "TIME_LIMIT", "REPEATS"),
+                        help=argparse.SUPPRESS)  # internal: one measurement of the shortest part, JSON on stdout
     return parser
 
 
 def main(argv: Sequence[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
+    if args.shortest_child:
+        n, seed, attempt, limit, repeats = args.shortest_child
+        print(json.dumps(shortest_child(int(n), int(seed), int(attempt), float(limit), int(repeats))))
+        return 0
     if args.max_tree < 100:
         raise SystemExit("error: --max-tree must be at least 100")
     if args.seeds < 1 or any(c < 1 for c in args.obstacle_counts):
         raise SystemExit("error: --seeds and --obstacle-counts must be positive")
+    if args.shortest_seeds < 1 or args.barrier_repeats < 1 or any(c < 1 for c in args.shortest_counts):
+        raise SystemExit("error: --shortest-seeds, --barrier-repeats and --shortest-counts must be positive")
     if args.plot_dir:
         os.makedirs(args.plot_dir, exist_ok=True)
     results: dict[str, Any] = {}
@@ -469,6 +651,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     del tree
     if "memory" in args.parts:
         part_memory(args, results)
+    if "shortest" in args.parts:
+        part_shortest(args, results)
     if args.json:
         with open(args.json, "w", encoding="utf-8") as handle:
             json.dump({"args": vars(args), "results": results}, handle, indent=1, default=str)
