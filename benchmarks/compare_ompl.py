@@ -89,11 +89,12 @@ Output (stdout; ``--markdown`` for the README), the tables:
    (plan() runs the decision itself; target <= 5 %).
 
 A table without data (a feature the package lacks, OMPL missing) says why. Also a PNG
-bar chart of the time ratios (log scale, line at 1.0) at ``--plot``; progress on
-stderr. Worlds marked ``"solvable": false`` are run with the ``rrt`` pair only
-(``--unsolvable-all`` for every pair). ``--json FILE`` keeps every run, optimum and
-decision; ``--from-json FILE`` prints all tables and the chart again from it. Without
-``ompl`` installed, the package is still timed and the script says so.
+bar chart of the time ratios (log scale, line at 1.0) at ``--plot`` (rows
+``--plot-rows``, default all); progress on stderr. Worlds marked ``"solvable": false``
+are run with the ``rrt`` pair only (``--unsolvable-all`` for every pair). ``--json
+FILE`` keeps every run, optimum and decision; ``--from-json FILE`` prints all tables
+and the chart again from it. Without ``ompl`` installed, the package is still timed and
+the script says so.
 """
 
 from __future__ import annotations
@@ -481,6 +482,8 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--no-ompl", action="store_true", help="time this package only")
     parser.add_argument("--plot", default=os.path.join(ROOT, "docs", "benchmark_ratios.png"),
                         help="PNG bar chart of the time ratios (default docs/benchmark_ratios.png; '' for none)")
+    parser.add_argument("--plot-rows", nargs="+", metavar="ROW", default=None,
+                        help="chart only these rows (pair names, e.g. shortest, or 'prm query'; default: all)")
     parser.add_argument("--markdown", action="store_true", help="print the tables as Markdown")
     parser.add_argument("--json", metavar="FILE", help="also write every run as JSON there")
     parser.add_argument("--from-json", metavar="FILE",
@@ -502,7 +505,7 @@ def replay(args: argparse.Namespace) -> int:
     rows = list(dict.fromkeys(r.row for r in records))
     table = report(records, worlds, rows, saved.get("optima", {}), decisions, float(old["time_limit"]),
                    float(old.get("anchor_time", 1.0)), saved.get("notes", {}), args.markdown)
-    if args.plot and any(r.side == "ompl" for r in records) and plot_ratios(table, args.plot, int(old["seeds"])):
+    if args.plot and any(r.side == "ompl" for r in records) and plot_ratios(table, args.plot, int(old["seeds"]), args.plot_rows):
         print(f"ratio chart saved to {args.plot}", file=sys.stderr)
     return 0
 
@@ -618,7 +621,7 @@ def main(argv: Sequence[str] | None = None) -> int:
                       handle, indent=1, default=str)
         print(f"runs written to {args.json}", file=sys.stderr)
     if args.plot and modules is not None:
-        if plot_ratios(table, args.plot, args.seeds):
+        if plot_ratios(table, args.plot, args.seeds, args.plot_rows):
             print(f"ratio chart saved to {args.plot}", file=sys.stderr)
     print(f"total {time.perf_counter() - began:.1f} s", file=sys.stderr)
     return 0

@@ -385,9 +385,11 @@ def decision_cost_table(decisions: Sequence[Any], records: Sequence[Any]) -> tup
 
 
 # --------------------------------------------------------------------------- plot
-def plot_ratios(table: Sequence[dict[str, Any]], target: str, seeds: int) -> bool:
-    """Bar chart of time ratios ours / OMPL per world and row (log scale, line at 1.0)."""
-    lines = [l for l in table if l["side"] == "ours" and l["solvable"] and not math.isnan(l["time_ratio"])]
+def plot_ratios(table: Sequence[dict[str, Any]], target: str, seeds: int, rows: Sequence[str] | None = None) -> bool:
+    """Bar chart of time ratios ours / OMPL per world and row (log scale, line at 1.0);
+    ``rows``: only these rows (pair names, e.g. ["shortest"]; None: all)."""
+    lines = [l for l in table if l["side"] == "ours" and l["solvable"] and not math.isnan(l["time_ratio"])
+             and (not rows or l["row"] in rows)]
     if not lines:
         return False
     import matplotlib
