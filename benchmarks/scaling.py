@@ -9,7 +9,7 @@ exact shortest path (obstacle count).
     python benchmarks/scaling.py --parts shortest --shortest-counts 100 1000 --shortest-seeds 1
 
 Parts (``--parts``, default tree obstacles draw memory; ``shortest`` only when named,
-it takes about 10 minutes at the default sizes):
+it takes about 4 minutes at the default sizes on the 2-core development machine):
 
 - ``tree``: per-iteration cost against tree size. The planner explores a 100 x 100
   world whose goal is enclosed by a ring of overlapping obstacles (unreachable, so the
@@ -39,7 +39,7 @@ it takes about 10 minutes at the default sizes):
   forests of :mod:`forests` (radii uniform in [0.5, 1.5], nominal coverage 25 %, robot
   radius 0.3, qI = (1, 1), qG = (L - 1, L - 1)), n = ``--shortest-counts`` (default 100,
   300, 1 000, 3 000, 10 000, 30 000), world seeds 0 .. ``--shortest-seeds`` - 1 (default
-  3). Each (n, seed) runs in a child process of its own (``sys.executable`` on this
+  5). Each (n, seed) runs in a child process of its own (``sys.executable`` on this
   script): one untimed warm-up on the course's example, then the constructor, ``plan()``
   (time limit ``--shortest-time-limit``, default 600 s) and ``find_barrier`` (median of
   ``--barrier-repeats``, default 3) are timed with ``gc.collect()`` before each; circles
@@ -577,6 +577,8 @@ def part_shortest(args: argparse.Namespace, results: dict[str, Any]) -> None:
             xs = np.array([fit[0]["n"], fit[-1]["n"]], dtype=float)
             ax.loglog(xs, np.exp(intercept) * xs ** slope, "-", color="gray", alpha=0.6, linewidth=4,
                       label=f"plan() fit from {args.fit_from}: n^{slope:.2f}")
+        if counts[0] <= 30000 <= counts[-1]:
+            ax.loglog([30000], [5.0], "*", color="k", markersize=10, label="issue 15 goal: plan() <= 5 s at 30 000")
         ax.set_xlabel("obstacles (box side grows as sqrt(n))")
         ax.set_ylabel("seconds (median over world seeds)")
         ax.set_title("algorithm='shortest': time vs obstacle count")
@@ -612,7 +614,7 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--save-worlds", metavar="DIR", help="also write the generated forests as world JSON files there")
     parser.add_argument("--shortest-counts", type=int, nargs="+", default=list(SHORTEST_COUNTS),
                         help="obstacle counts of the shortest part (default 100 300 1000 3000 10000 30000)")
-    parser.add_argument("--shortest-seeds", type=int, default=3, help="world seeds per count in the shortest part (default 3)")
+    parser.add_argument("--shortest-seeds", type=int, default=5, help="world seeds per count in the shortest part (default 5)")
     parser.add_argument("--shortest-time-limit", type=float, default=600.0,
                         help="the planner's time_limit in the shortest part (default 600 s)")
     parser.add_argument("--barrier-repeats", type=int, default=3, help="timed find_barrier calls per run, median (default 3)")
