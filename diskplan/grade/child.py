@@ -15,6 +15,7 @@ the grader. The parent enforces the time limit (it kills this process).
 """
 
 import importlib
+import io
 import json
 import os
 import sys
@@ -55,7 +56,7 @@ class Capture:
         return False
 
     def fileno(self):
-        raise OSError("the grader captures this stream: it has no file descriptor")
+        raise io.UnsupportedOperation("the grader captures this stream: it has no file descriptor")
 
     def text(self):
         return "".join(self.parts)
@@ -208,8 +209,25 @@ def _draw(G, limit):
     return event
 
 
+def _watch_parent():
+    """End this process when the grader is gone (a submission stuck in a loop would
+    otherwise outlive it): a daemon thread that looks once a second."""
+    import threading
+
+    parent = os.getppid()
+
+    def watch():
+        while True:
+            time.sleep(1.0)
+            if os.getppid() != parent:
+                os._exit(70)
+
+    threading.Thread(target=watch, name="grader-watchdog", daemon=True).start()
+
+
 def main(argv):
     folder, task_fd, result_fd, memory_mb, limit = argv[1], int(argv[2]), int(argv[3]), int(argv[4]), int(argv[5])
+    _watch_parent()
     here = os.path.dirname(os.path.abspath(__file__))
     # The submission first; this file's folder (diskplan/grade) never.
     sys.path[:] = [folder] + [p for p in sys.path if p and os.path.abspath(p) != here]

@@ -152,6 +152,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     except _Usage as error:
         print(f"{parser.prog}: error: {error}", file=sys.stderr)
         return EXIT_USAGE
+    except KeyboardInterrupt:
+        print(f"{parser.prog}: interrupted (every child process was ended)", file=sys.stderr)
+        return 130
 
 
 def _run(args: argparse.Namespace) -> int:

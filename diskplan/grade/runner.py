@@ -32,7 +32,7 @@ from dataclasses import dataclass, field
 from diskplan.grade.judge import WorldResult, failed_result, judge
 from diskplan.random_worlds import GeneratedWorld
 
-__all__ = ["GradeOptions", "SubmissionResult", "SubmissionProcess", "grade_submissions", "CHILD_SCRIPT"]
+__all__ = ["GradeOptions", "SubmissionResult", "SubmissionProcess", "grade_submissions", "kill_all_children", "CHILD_SCRIPT"]
 
 #: seconds a G.draw(ax) may take at least (the first one imports matplotlib)
 DRAW_LIMIT = 30.0
@@ -112,6 +112,19 @@ class _Died(Exception):
     pass
 
 
+#: the children alive, so that an interrupted run (Ctrl-C) can end them all
+_LIVE: set = set()
+_LIVE_LOCK = threading.Lock()
+
+
+def kill_all_children() -> None:
+    """Kill every child of this process's grading runs (for an interrupted run)."""
+    with _LIVE_LOCK:
+        children = list(_LIVE)
+    for child in children:
+        child.kill()
+
+
 class SubmissionProcess:
     """One child running one submission: :meth:`start`, then :meth:`request` per world."""
 
@@ -131,6 +144,8 @@ class SubmissionProcess:
             os.close(task_read)
             os.close(result_write)
         self._buffer = b""
+        with _LIVE_LOCK:
+            _LIVE.add(self)
 
     def _next_event(self, timeout: float) -> dict:
         deadline = time.monotonic() + timeout
@@ -146,7 +161,15 @@ class SubmissionProcess:
                 raise _Died()
             self._buffer += data
         line, self._buffer = self._buffer.split(b"\n", 1)
-        return json.loads(line)
+        try:
+            event = json.loads(line)
+        except ValueError:  # not the child's own line (the submission wrote to the pipe)
+            self.kill()
+            raise _Died() from None
+        if not isinstance(event, dict):
+            self.kill()
+            raise _Died()
+        return event
 
     def start(self) -> dict:
         """The child's first event: ``ready`` or ``broken`` (with the reason)."""
@@ -214,6 +237,8 @@ class SubmissionProcess:
             except OSError:
                 pass
         self._log.close()
+        with _LIVE_LOCK:
+            _LIVE.discard(self)
 
 
 def _course_configuration(q) -> list[float]:
@@ -241,7 +266,7 @@ class _Results(list):
         self._report(result)
 
 
-def _grade_chunk(folder: str, worlds: Sequence[GeneratedWorld], indices: list[int], options: GradeOptions, broken: dict, lock: threading.Lock, report: Callable[[WorldResult], None]) -> tuple[list[WorldResult], dict | None]:
+def _grade_chunk(folder: str, worlds: Sequence[GeneratedWorld], indices: list[int], options: GradeOptions, broken: dict, lock: threading.Lock, report: Callable[[WorldResult], None], stop: threading.Event) -> tuple[list[WorldResult], dict | None]:
     """Grade worlds ``indices`` with one child (a new one after a timeout or a crash)."""
     results: list[WorldResult] = _Results(report)
     pending = list(indices)
@@ -249,7 +274,7 @@ def _grade_chunk(folder: str, worlds: Sequence[GeneratedWorld], indices: list[in
     first_ready = None
     grace = min(1.0, 0.5 * options.time_limit)
     try:
-        while pending:
+        while pending and not stop.is_set():
             if child is None:
                 with lock:
                     known = broken.get(folder)
@@ -367,8 +392,10 @@ def grade_submissions(
                     progress(out[s].name, result, counter[0], total)
         return report
 
-    with ThreadPoolExecutor(max_workers=max(1, jobs)) as pool:
-        futures = {pool.submit(_grade_chunk, out[s].folder, worlds, chunk, options, broken, lock, reporter(s)): s for s, chunk in tasks}
+    pool = ThreadPoolExecutor(max_workers=max(1, jobs))
+    stop = threading.Event()
+    try:
+        futures = {pool.submit(_grade_chunk, out[s].folder, worlds, chunk, options, broken, lock, reporter(s), stop): s for s, chunk in tasks}
         for future in as_completed(futures):
             s = futures[future]
             results, ready = future.result()
@@ -376,6 +403,13 @@ def grade_submissions(
                 out[s].load_notes = list(ready.get("notes", []))
             for r in results:
                 gathered[(s, r.index)] = r
+    except BaseException:
+        # Interrupted (or a bug): no chunk is started any more, and no child outlives us.
+        stop.set()
+        pool.shutdown(wait=False, cancel_futures=True)
+        kill_all_children()
+        raise
+    pool.shutdown()
     for s, submission in enumerate(out):
         if submission.broken is None:
             submission.results = [gathered[(s, i)] for i in range(len(worlds))]
