@@ -160,12 +160,14 @@ def test_check_path_agrees_with_the_exact_oracle_through_its_grid(monkeypatch):
     assert _disagreements(every=3) == []
 
 
-def test_large_inputs_agree_with_the_oracle_on_a_sample():
+@pytest.mark.parametrize("limit", [pairs.ALL_PAIRS_LIMIT, 0])  # all pairs, and the grid
+def test_large_inputs_agree_with_the_oracle_on_a_sample(monkeypatch, limit):
+    monkeypatch.setattr(pairs, "ALL_PAIRS_LIMIT", limit)
     rng = np.random.default_rng(3)
     obstacles = [(float(x), float(y), 0.05) for x, y in rng.uniform(0, 50, (700, 2))]
     world = World(0.02, 50.0, 50.0, obstacles)
     path = [tuple(map(float, q)) for q in rng.uniform(1, 49, (700, 2))]
-    verdict = check_path(world, None, None, path, max_violations=100_000)  # 490k pairs: the grid
+    verdict = check_path(world, None, None, path, max_violations=100_000)
     hit = {v.segment for v in verdict.violations if v.kind == "collision"}
     for i in rng.choice(len(path) - 1, 60, replace=False).tolist():
         assert (i not in hit) == exact_segment_free(path[i], path[i + 1], 0.02, 50.0, 50.0, obstacles), i
@@ -279,6 +281,9 @@ def test_max_violations_lists_some_and_counts_all():
     world = World(0.1, 10.0, 10.0, [(float(x), 5.0, 0.2) for x in range(1, 10)])
     verdict = check_path(world, None, None, [(0.5, 5.0), (9.5, 5.0)], max_violations=3)
     assert len(verdict.violations) == 3 and verdict.omitted == 6 and "and 6 more" in str(verdict)
+    outside = [(0.05, 0.01 * i) for i in range(1, 60)]  # 59 vertices beyond the left wall
+    verdict = check_path(world, None, None, outside, max_violations=5)
+    assert [v.kind for v in verdict.violations] == ["box"] * 5 and verdict.omitted >= 54
 
 
 def _distance(a, b, c):
@@ -297,10 +302,10 @@ def test_the_grid_cull_keeps_every_pair_that_can_touch(seed):
     reach = rng.uniform(0.05, 1.5, n) ** 2
     starts = rng.uniform(-5, 65, (k, 2))
     ends = starts + rng.normal(0, [0.5, 3, 12, 30][seed], (k, 2))
-    seg, disk = pairs.candidate_pairs(starts, ends, centres, reach)
+    seg, disk = pairs.grid_pairs(starts, ends, centres, reach)
     found = set(zip(seg.tolist(), disk.tolist()))
     assert len(found) == len(seg) and list(seg) == sorted(seg)
-    assert k * n > pairs.ALL_PAIRS_LIMIT and len(found) < k * n  # the grid was used, and culled
+    assert len(found) < k * n  # culled
     needed = {(i, j) for i in range(k) for j in np.flatnonzero(np.hypot(*(centres - (starts[i] + ends[i]) / 2).T) <= reach + np.hypot(*(ends[i] - starts[i])) / 2 + 1).tolist()
               if _distance(starts[i], ends[i], centres[j]) <= reach[j] * (1 + 1e-9)}
     assert needed and needed <= found

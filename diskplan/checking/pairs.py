@@ -1,27 +1,33 @@
-"""Which (segment, disk) pairs of a path and a world need testing: all of them for small
-inputs, else those a uniform grid puts near each other (a superset, so the exact test on
-the candidates stays exact)."""
+"""Which (segment, disk) pairs of a path and a world need testing: every pair for inputs up
+to :data:`ALL_PAIRS_LIMIT` pairs (in chunks), else those a uniform grid puts near each other
+(a superset, so the exact test on the candidates stays exact)."""
 
 from __future__ import annotations
 
 import math
+from collections.abc import Iterator
 
 import numpy as np
 
 from diskplan.geometry.grids import grid_cells_on_segments, grid_index
 from diskplan.geometry.index_arrays import expand_ranges, sorted_unique
 
-__all__ = ["ALL_PAIRS_LIMIT", "candidate_pairs"]
+__all__ = ["ALL_PAIRS_LIMIT", "CHUNK_PAIRS", "pair_chunks", "grid_pairs"]
 
-#: up to this many (segment, disk) pairs every pair is tested; above, a grid culls them
-ALL_PAIRS_LIMIT = 1 << 18
+#: up to this many (segment, disk) pairs every pair is tested; above, a grid culls them (the
+#: exact test costs about 150 ns a pair, the grid a fixed ~0.3 ms: measured, it wins from
+#: about a thousand pairs on paths of short segments, from a few thousand on random ones)
+ALL_PAIRS_LIMIT = 4096
+#: pairs handed out at once (bounds the temporaries: about 100 bytes a pair)
+CHUNK_PAIRS = 1 << 18
 #: the grid has at most this many cells
 MAX_CELLS = 1 << 20
 
 
-def candidate_pairs(starts: np.ndarray, ends: np.ndarray, centres: np.ndarray, reach: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """(segment index, disk index) pairs, sorted by segment then disk, without repeats:
-    every pair whose disk (centre, radius ``reach``) can meet the segment is listed.
+def pair_chunks(starts: np.ndarray, ends: np.ndarray, centres: np.ndarray, reach: np.ndarray) -> Iterator[tuple[np.ndarray, np.ndarray]]:
+    """(segment index, disk index) arrays, in chunks of at most about :data:`CHUNK_PAIRS`,
+    sorted by segment then disk, without repeats: every pair whose disk (centre, radius
+    ``reach``) can meet the segment is in one of them.
 
     Args:
         starts, ends: (K, 2) segment endpoints (finite floats).
@@ -29,10 +35,29 @@ def candidate_pairs(starts: np.ndarray, ends: np.ndarray, centres: np.ndarray, r
     """
     K, n = len(starts), len(centres)
     if K == 0 or n == 0:
-        empty = np.empty(0, dtype=np.int64)
-        return empty, empty
+        return
     if K * n <= ALL_PAIRS_LIMIT:
-        return np.repeat(np.arange(K), n), np.tile(np.arange(n), K)
+        yield np.repeat(np.arange(K), n), np.tile(np.arange(n), K)
+        return
+    seg, disk = grid_pairs(starts, ends, centres, reach)
+    for s in range(0, seg.size, CHUNK_PAIRS):
+        yield seg[s : s + CHUNK_PAIRS], disk[s : s + CHUNK_PAIRS]
+
+
+def grid_pairs(starts: np.ndarray, ends: np.ndarray, centres: np.ndarray, reach: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The (segment, disk) pairs a uniform grid puts near each other: every pair whose disk
+    can meet the segment (a superset), sorted by segment then disk, without repeats.
+
+    The grid covers the segments' bounding box with about one disk per cell (never cells
+    much smaller than a disk); each disk is listed in every cell its bounding box covers,
+    each segment meets the cells :func:`diskplan.geometry.grids.grid_cells_on_segments`
+    gives (points beyond the grid count in its border cells, for disks and segments alike,
+    so the border cells also hold what lies beyond).
+    """
+    K, n = len(starts), len(centres)
+    empty = np.empty(0, dtype=np.int64)
+    if K == 0 or n == 0:
+        return empty, empty
     points = np.concatenate((starts, ends))
     low, high = points.min(axis=0), points.max(axis=0)
     # Disks whose bounding box misses the segments' bounding box meet no segment.
@@ -40,16 +65,14 @@ def candidate_pairs(starts: np.ndarray, ends: np.ndarray, centres: np.ndarray, r
     near = (centres + (reach + slack)[:, None] >= low).all(axis=1) & (centres - (reach + slack)[:, None] <= high).all(axis=1)
     kept = np.flatnonzero(near)
     if kept.size == 0:
-        empty = np.empty(0, dtype=np.int64)
         return empty, empty
     width, height = max(float(high[0] - low[0]), 0.0), max(float(high[1] - low[1]), 0.0)
     extent = max(width, height, 1e-300)
     area = max(width, extent * 1e-6) * max(height, extent * 1e-6)
-    cell = max(math.sqrt(area / max(kept.size, K)), float(np.median(reach[kept])), math.sqrt(area / MAX_CELLS))
+    cell = max(math.sqrt(area / kept.size), float(np.median(reach[kept])), math.sqrt(area / MAX_CELLS))
     nx = max(1, min(int(math.ceil(width / cell)), MAX_CELLS))
     ny = max(1, min(int(math.ceil(height / cell)), MAX_CELLS // nx))
-    # A disk is listed in every cell its bounding box (widened by a little for rounding in
-    # the cell arithmetic) covers; the grid's border cells also hold what lies beyond.
+    # Each bounding box widened by a little for rounding in the cell arithmetic.
     pad = reach[kept] + slack[kept] + 1e-7 * cell
     cx, cy = centres[kept, 0], centres[kept, 1]
     ix0, ix1 = grid_index(cx - pad, low[0], cell, nx), grid_index(cx + pad, low[0], cell, nx)

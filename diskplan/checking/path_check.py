@@ -25,7 +25,7 @@ from typing import Any
 import numpy as np
 
 from diskplan.checking.exact import segment_disk_signs
-from diskplan.checking.pairs import candidate_pairs
+from diskplan.checking.pairs import pair_chunks
 from diskplan.world.world import World
 
 __all__ = ["KINDS", "Violation", "Verdict", "check_path", "as_world"]
@@ -330,9 +330,9 @@ def check_path(
     Raises:
         TypeError, ValueError: the world, qI or qG (not p) is malformed, or a bad option.
 
-    A 1000-vertex path against 1000 obstacles takes some tens of milliseconds: every
-    (segment, obstacle) pair in one vectorised pass (a grid culls the pairs for larger
-    inputs), Fractions only for the pairs near a tie.
+    A 1000-vertex path against 1000 obstacles takes about 10 ms: a uniform grid culls the
+    (segment, obstacle) pairs (every pair is tested when there are at most 4096), the
+    candidates are tested in vectorised passes, Fractions only for the pairs near a tie.
     """
     w = as_world(world, margin)
     start, goal = _position(qI, "qI"), _position(qG, "qG")
@@ -358,9 +358,10 @@ def check_path(
             if tolerance == 0.0 or not distance <= tolerance:
                 which = "p[0]" if kind == "start" else "p[-1]"
                 found.append(Violation(kind, f"{which} = {_xy((x, y))} is not {name}'s position {_xy(target)} (off by {distance:.3g})", vertex=index, clearance=distance, required=tolerance, point=(x, y)))
-    found += _box_violations(w, points)
+    box, unlisted_box = _box_violations(w, points, max_violations)
     collisions, unlisted = _collisions(w, points, max_violations)
-    found += collisions
+    found += box + collisions
+    unlisted += unlisted_box
     order = {k: i for i, k in enumerate(KINDS)}
     found.sort(key=lambda v: (order[v.kind], v.segment if v.segment is not None else -1, v.vertex if v.vertex is not None else -1, v.obstacle if v.obstacle is not None else -1))
     length = float(np.hypot(*(points[1:] - points[:-1]).T).sum()) if m > 1 else 0.0
@@ -368,14 +369,17 @@ def check_path(
     return Verdict(not found, found[:max_violations], notes, length, m, omitted, points)
 
 
-def _box_violations(world: World, points: np.ndarray) -> list[Violation]:
-    """Vertices outside the closed box of centres (exact: the bounds are rounded down)."""
+def _box_violations(world: World, points: np.ndarray, limit: int) -> tuple[list[Violation], int]:
+    """Vertices outside the closed box of centres (exact: the bounds are rounded down): the
+    first ``limit`` (vertex, wall) violations, and how many more there are."""
     (xmin, xmax), (ymin, ymax) = world.bounds
     x, y = points[:, 0], points[:, 1]
     out = []
     r, margin = world.robot_radius, world.radius - world.robot_radius
-    outside = np.flatnonzero(~((xmin <= x) & (x <= xmax) & (ymin <= y) & (y <= ymax)))
-    for i in outside.tolist():
+    low_x, high_x, low_y, high_y = x < xmin, x > xmax, y < ymin, y > ymax
+    total = int(np.count_nonzero(low_x) + np.count_nonzero(high_x) + np.count_nonzero(low_y) + np.count_nonzero(high_y))
+    outside = np.flatnonzero(low_x | high_x | low_y | high_y)
+    for i in outside[:limit].tolist():
         px, py = float(x[i]), float(y[i])
         for wall, bad, clearance in (
             ("left", px < xmin, px - r),
@@ -390,7 +394,7 @@ def _box_violations(world: World, points: np.ndarray) -> list[Violation]:
                     "box", f"vertex {i} {_xy((px, py))} is outside the box of centres: the robot (r = {r:g}) {verb}; it must keep {rule}{_exactly(clearance, margin, False)}",
                     vertex=i, wall=wall, clearance=clearance, required=margin, point=(px, py),
                 ))
-    return out
+    return out[:limit], total - min(len(out), limit)
 
 
 def _collisions(world: World, points: np.ndarray, limit: int) -> tuple[list[Violation], int]:
@@ -403,18 +407,14 @@ def _collisions(world: World, points: np.ndarray, limit: int) -> tuple[list[Viol
     starts = points[:1] if single else points[:-1]
     ends = points[:1] if single else points[1:]
     obstacles = world.obstacles
-    seg, obs = candidate_pairs(starts, ends, obstacles[:, :2], world.grown_radii)
-    if seg.size == 0:
-        return [], 0
-    out: list[Violation] = []
-    # Chunks keep the temporaries small for huge inputs.
-    chunk = 1 << 20
     hits_seg, hits_obs, hits_d2, hits_t = [], [], [], []
-    for s in range(0, seg.size, chunk):
-        a, b, k = seg[s : s + chunk], seg[s : s + chunk], obs[s : s + chunk]
-        sign, d2, t = segment_disk_signs(starts[a, 0], starts[a, 1], ends[b, 0], ends[b, 1], obstacles[k, 0], obstacles[k, 1], obstacles[k, 2], world.radius)
+    for a, k in pair_chunks(starts, ends, obstacles[:, :2], world.grown_radii):
+        sign, d2, t = segment_disk_signs(starts[a, 0], starts[a, 1], ends[a, 0], ends[a, 1], obstacles[k, 0], obstacles[k, 1], obstacles[k, 2], world.radius)
         hit = np.flatnonzero(sign <= 0)
         hits_seg.append(a[hit]), hits_obs.append(k[hit]), hits_d2.append(d2[hit]), hits_t.append(t[hit])
+    if not hits_seg:
+        return [], 0
+    out: list[Violation] = []
     hit_seg, hit_obs = np.concatenate(hits_seg), np.concatenate(hits_obs)
     hit_d2, hit_t = np.concatenate(hits_d2), np.concatenate(hits_t)
     r, margin = world.robot_radius, world.radius - world.robot_radius
