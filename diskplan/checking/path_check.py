@@ -330,7 +330,7 @@ def check_path(
     Raises:
         TypeError, ValueError: the world, qI or qG (not p) is malformed, or a bad option.
 
-    A 1000-vertex path against 1000 obstacles takes about 10 ms: a uniform grid culls the
+    A 1000-vertex path against 1000 obstacles takes about 20 ms: a uniform grid culls the
     (segment, obstacle) pairs (every pair is tested when there are at most 4096), the
     candidates are tested in vectorised passes, Fractions only for the pairs near a tie.
     """
@@ -375,7 +375,7 @@ def _box_violations(world: World, points: np.ndarray, limit: int) -> tuple[list[
     (xmin, xmax), (ymin, ymax) = world.bounds
     x, y = points[:, 0], points[:, 1]
     out = []
-    r, margin = world.robot_radius, world.radius - world.robot_radius
+    r, margin = world.robot_radius, world.margin
     low_x, high_x, low_y, high_y = x < xmin, x > xmax, y < ymin, y > ymax
     total = int(np.count_nonzero(low_x) + np.count_nonzero(high_x) + np.count_nonzero(low_y) + np.count_nonzero(high_y))
     outside = np.flatnonzero(low_x | high_x | low_y | high_y)
@@ -417,7 +417,7 @@ def _collisions(world: World, points: np.ndarray, limit: int) -> tuple[list[Viol
     out: list[Violation] = []
     hit_seg, hit_obs = np.concatenate(hits_seg), np.concatenate(hits_obs)
     hit_d2, hit_t = np.concatenate(hits_d2), np.concatenate(hits_t)
-    r, margin = world.robot_radius, world.radius - world.robot_radius
+    r, margin = world.robot_radius, world.margin
     rule = f"more than the margin {margin:.3g}" if margin else "more than 0"
     for j in range(min(hit_seg.size, limit)):
         i, k = int(hit_seg[j]), int(hit_obs[j])
