@@ -1,6 +1,6 @@
 """Reading and writing planning worlds as JSON.
 
-The format is that of ``../shared/scenarios``::
+The JSON world format (docs/worlds.md), for example::
 
     {"name": "course_default", "robot_radius": 0.5, "Xmax": 6.0, "Ymax": 5.0,
      "obstacles": [[3.0, 1.5, 1.12], [2.5, 3.0, 0.5]],
