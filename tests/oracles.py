@@ -445,9 +445,15 @@ def brute_force_shortest_length(r, X, Y, obstacles, qI, qG, bridge: float = 1e-9
     for i, c in enumerate(circles):
         for q_id, q in ((0, qI), (1, qG)):
             d = math.hypot(q[0] - c.x, q[1] - c.y)
-            if d <= c.R:
-                continue  # only a circle the point is on or in (a bridge): no tangent
             base = math.atan2(q[1] - c.y, q[0] - c.x)
+            if d <= c.R:
+                # On the circle in floats: a free point (checked exactly above) closer to it
+                # than rounding resolves, whose tangent points are within rounding of it: q's
+                # own direction is the node. Inside a bridge (exactly): no tangent.
+                dx, dy = Fraction(q[0]) - Fraction(c.x), Fraction(q[1]) - Fraction(c.y)
+                if dx * dx + dy * dy > c.exact * c.exact:
+                    segment(q_id, node(i, base))
+                continue
             half = math.acos(c.R / d)
             for sign in (1.0, -1.0):
                 segment(q_id, node(i, base + sign * half))

@@ -18,6 +18,7 @@ from oracles import (
     _Components,
     brute_force_shortest_length,
     certificate_problems,
+    exact_point_free,
     exact_segment_free,
     flood_fill_decision,
 )
@@ -87,6 +88,21 @@ def test_one_disk_matches_the_closed_form(ro, r, a, b, phi, turn):
     else:
         assert math.isclose(length, _one_disk_length(c, R, qI, qG), rel_tol=1e-12)
     assert flood_fill_decision(r, 100.0, 100.0, obstacles, qI, qG) is True
+
+
+def test_a_start_within_rounding_of_a_disk():
+    # qI 4.5e-12 above the rightmost point of the circle: 4e-24 outside it, so its float
+    # distance rounds onto the circle and no tangent angle exists. Its tangent points are
+    # within rounding of it: the length is the limit of the closed form (qI on the circle:
+    # the arc from qI's direction to the tangent point of qG, and that tangent).
+    c, R = (16.0, 12.0), 2.5
+    qI, qG = (18.5, 12.0 + 5 * 2.0**-40), (10.0, 20.0)
+    assert math.hypot(qI[0] - c[0], qI[1] - c[1]) == R and exact_point_free(qI, 0.0, 40.0, 40.0, [(c[0], c[1], R)])
+    length = brute_force_shortest_length(0.0, 40.0, 40.0, [(c[0], c[1], R)], qI, qG)
+    b = math.dist(qG, c)
+    to_goal = math.atan2(qG[1] - c[1], qG[0] - c[0]) - math.acos(R / b)  # the tangent point of qG, ccw from qI
+    limit = R * (to_goal - math.atan2(qI[1] - c[1], qI[0] - c[0])) + math.sqrt(b * b - R * R)
+    assert math.isclose(length, limit, rel_tol=1e-9), (length, limit)
 
 
 def test_one_disk_against_a_wall_forces_the_other_side():
