@@ -325,9 +325,6 @@ def _plan_with_memory_cap(world: DiskWorld, algorithm: str, megabytes: int = 200
     return out
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "known limit, not yet fixed: the tangent graph refuses segments that pass within 1e-12 (relative) of a disk, "
-    "so a gap of one ulp is not found; plan() says 'search exhausted ...; a path exists' in bounded time"))
 def test_pair_one_ulp_apart_leaves_a_path():
     # The same pair with the right disk one ulp (1.1e-16) further right: a path exists and
     # the infimum is the straight distance 0.8.

@@ -13,6 +13,7 @@ import pytest
 
 from diskplan.complete import tangent_graph
 from exact_checker import path_type_problems, path_violations
+from oracles import exact_segment_free
 from diskplan.planning.termination import TerminationCondition
 from diskplan.complete.shortest import shortest_path
 from diskplan.world.world import World
@@ -36,6 +37,18 @@ def _assert_good(r, X, Y, obstacles, start, goal, p, result, tolerance=1e-3):
     assert length <= (1 + tolerance) * result.optimal_length
     assert result.path_length == pytest.approx(length, rel=1e-12)
     assert result.optimal_length >= math.dist(start, goal) * (1 - 1e-15)
+
+
+def _assert_good_exact(r, X, Y, obstacles, start, goal, p, result, tolerance=1e-3):
+    """As :func:`_assert_good`, the segments checked in rationals (oracles.exact_segment_free):
+    a path through a gap narrower than float distances resolve keeps less clearance than the
+    float checker can confirm."""
+    assert result.solved and result.reason == "solved", result.reason
+    assert not path_type_problems(p)
+    assert p[0] == start and p[-1] == goal
+    assert all(exact_segment_free(a, b, r, X, Y, obstacles) for a, b in zip(p, p[1:]))
+    length = sum(math.dist(a, b) for a, b in zip(p, p[1:]))
+    assert result.optimal_length * (1 - 1e-12) <= length <= (1 + tolerance) * result.optimal_length
 
 
 def _one_circle_length(c, R, s, g):
@@ -287,42 +300,26 @@ def test_near_touching_disks_give_few_chords(seed, side, gap):
     1e-12 and ran out of memory at 1e-13 when the chord angle came from the smallest gap).
     Bound: ~82 chords per full turn at tolerance 1e-3 plus ~40 halvings per tight gap.
 
-    A gap of ~1e-15 on the arc is narrower than the margin a polyline keeps (a few ulps of
-    the coordinates): the infimum passes it but no returned path can, and the planner must
-    say so (this test used to pass only because optimal_length was the second search's)."""
+    A gap of ~1e-15 on the arc is narrower than float distances resolve: the path threads
+    it through a gate (it used to go round, above the tolerance), checked in rationals."""
     world = _near_touching(_random_world(seed, 68, size=20.0, r=0.2), gap, side)
     assert world is not None
     r, X, Y, obstacles, start, goal = world
     G, p, result = _solve(r, X, Y, obstacles, start, goal)
     assert len(p) < 150
     if side == "arc" and gap < 1e-14:
-        _assert_honest_above_tolerance(r, X, Y, obstacles, start, goal, p, result)
+        _assert_good_exact(r, X, Y, obstacles, start, goal, p, result)
         reference = _solve(*_near_touching(_random_world(seed, 68, size=20.0, r=0.2), 1e-12, side))[2]
         assert result.optimal_length == pytest.approx(reference.optimal_length, rel=1e-9)
         return
     _assert_good(r, X, Y, obstacles, start, goal, p, result)
 
 
-def _assert_honest_above_tolerance(r, X, Y, obstacles, start, goal, p, result, tolerance=1e-3):
-    """A valid path above the tolerance, reported as such, optimal_length the infimum."""
-    assert result.solved and "tolerance" in result.reason and "not met" in result.reason, result.reason
-    assert p[0] == start and p[-1] == goal
-    problems = path_violations(p, r, X, Y, obstacles, start, goal)
-    assert not problems, problems[:3]
-    length = sum(math.dist(a, b) for a, b in zip(p, p[1:]))
-    assert length > (1 + tolerance) * result.optimal_length
-    assert result.details["tolerance_met"] is False and result.details["narrow_gaps"]
-    assert "gap" in result.details["tolerance_note"]
-    # the path is within tolerance of the optimum with the narrow gaps closed
-    assert length <= (1 + tolerance) * result.details["searched_length"]
-
-
-def test_pair_a_sub_ulp_gap_apart_is_reported_not_hidden():
+def test_pair_a_sub_ulp_gap_apart_is_passed():
     """large_worlds seed 91 cut to two disks: (18, 17.5, 1) and (18, 19.35, 0.25), r = 0.3,
     are 1.44e-15 apart in exact arithmetic (19.35 rounds up). The infimum runs through the
-    gap; no polyline keeping a float-resolvable margin can, so the path goes round and says
-    so, and optimal_length stays the infimum (it was the detour's optimum, 15.769 vs the
-    true 13.952 in the 352-disk world, with a path 12 % longer than the true optimum)."""
+    gap, and so does the path (a gate threads it; it used to go round, 12 % longer, and say
+    so), within the tolerance of the infimum, checked in rationals."""
     from fractions import Fraction
 
     r, X, Y = 0.3, 30.0, 30.0
@@ -330,21 +327,19 @@ def test_pair_a_sub_ulp_gap_apart_is_reported_not_hidden():
     start, goal = (16.5, 18.3), (19.5, 19.3)
     d2 = (Fraction(19.35) - Fraction(17.5)) ** 2
     reach = Fraction(1.0) + Fraction(0.25) + 2 * Fraction(r)
-    assert 0 < d2 - reach * reach < Fraction(1, 10**13)  # apart, by less than the margin
+    assert 0 < d2 - reach * reach < Fraction(1, 10**13)  # apart, by less than float distances resolve
     G, p, result = _solve(r, X, Y, obstacles, start, goal)
-    _assert_honest_above_tolerance(r, X, Y, obstacles, start, goal, p, result)
-    assert ("obstacle 0", "obstacle 1") == result.details["narrow_gaps"][0][:2]
+    _assert_good_exact(r, X, Y, obstacles, start, goal, p, result)
     # the infimum: the same pair opened to a 1e-9 gap (continuous in the gap)
     opened = [obstacles[0], (18.0, 19.35 + 1e-9, 0.25)]
     G2, p2, wide = _solve(r, X, Y, opened, start, goal)
     _assert_good(r, X, Y, opened, start, goal, p2, wide)
     assert result.optimal_length == pytest.approx(wide.optimal_length, rel=1e-8)
-    # the path: within tolerance of the optimum with the pair closed (overlapping by 1e-9)
+    # going round (the pair closed, overlapping by 1e-9) is more than 10 % longer
     closed = [obstacles[0], (18.0, 19.35 - 1e-9, 0.25)]
     G3, p3, shut = _solve(r, X, Y, closed, start, goal)
     _assert_good(r, X, Y, closed, start, goal, p3, shut)
     assert shut.optimal_length > 1.1 * result.optimal_length
-    assert result.path_length <= (1 + 1e-3) * shut.optimal_length * (1 + 1e-8)
 
 
 def test_one_circle_with_a_near_touching_neighbour_on_the_arc():
@@ -356,8 +351,8 @@ def test_one_circle_with_a_near_touching_neighbour_on_the_arc():
         G, p, result = _solve(*world)
         assert len(p) < 100
         optima.append(result.optimal_length)
-        if gap < 4e-14:  # below 4 polyline margins (~9e-15 here): delta <= gap / 4 cannot keep one
-            _assert_honest_above_tolerance(*world, p, result)
+        if gap < 4e-14:  # narrower than float distances resolve next to the path: a gate
+            _assert_good_exact(*world, p, result)
             assert optima[-1] == pytest.approx(optima[0], rel=1e-7)
         else:
             _assert_good(*world, p, result)

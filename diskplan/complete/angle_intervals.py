@@ -13,12 +13,10 @@ import math
 
 import numpy as np
 
-__all__ = ["TWO_PI", "PINCH_ANGLE", "HIDE_MARGIN", "FIRST_HIDERS", "HIDER_GROWTH", "mod2pi", "in_intervals", "AngleUnion", "staged_unions", "staged_hidden"]
+__all__ = ["TWO_PI", "HIDE_MARGIN", "FIRST_HIDERS", "HIDER_GROWTH", "mod2pi", "in_intervals", "AngleUnion", "staged_unions", "staged_hidden"]
 
 
 TWO_PI = 2.0 * math.pi
-#: blocked intervals are at least this half-width (radians): touching disks block arcs
-PINCH_ANGLE = 1e-9
 #: hidden intervals are shrunk by this much (radians) on each side before use (rounding)
 HIDE_MARGIN = 1e-9
 #: first number of disks taken as hiders when a circle is opened, and the growth factor

@@ -15,11 +15,13 @@ from typing import Any
 
 import numpy as np
 
-from diskplan.complete.angle_intervals import PINCH_ANGLE, TWO_PI, AngleUnion, mod2pi
+from diskplan.complete.angle_intervals import TWO_PI, AngleUnion, mod2pi
+from diskplan.complete.junctions import PINCH_HALF, junction_filter
+from diskplan.complete.polyline_check import exact_segment_clear
 from diskplan.geometry.index_arrays import expand_ranges
 from diskplan.geometry.kernels import segment_offset_distance_sq
 
-__all__ = ["DENSE_LIMIT", "SmallWorldTables", "pairs", "all_blocked_intervals", "small_world_tables"]
+__all__ = ["DENSE_LIMIT", "SmallWorldTables", "pairs", "small_world_tables"]
 
 
 #: largest (rows x columns) of one dense test; bigger tests are split into row chunks
@@ -68,57 +70,27 @@ def pairs(m: int) -> tuple[np.ndarray, np.ndarray]:
     return _PAIR_CACHE[m]
 
 
-def all_blocked_intervals(cx: np.ndarray, cy: np.ndarray, R: np.ndarray, bounds: tuple[float, float, float, float], disks: dict[str, Any]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(lo, hi, circle) of every circle's blocked intervals (radians), as
-    :meth:`tangent_graph.TangentGraph.blocked_intervals` gives them one circle at a time.
-
-    ``cx, cy, R`` (n,): the disks of :func:`tangent_graph.prepare_disks` (``disks``);
-    ``bounds``: (xmin, xmax, ymin, ymax) of B.
-    """
-    n = len(R)
-    starts, items = disks["nb_start"], disks["nb_item"]
-    owner = np.repeat(np.arange(n), np.diff(starts))
-    Ro, Rk = R[owner], R[items]
-    dx, dy = cx[items] - cx[owner], cy[items] - cy[owner]
-    d = np.hypot(dx, dy)
-    cos_h = (Ro * Ro + d * d - Rk * Rk) / (2.0 * Ro * np.maximum(d, 1e-300))
-    centre = [np.arctan2(dy, dx)]
-    half = [np.arccos(np.clip(cos_h, -1.0, 1.0)) + np.where(cos_h <= -1.0, math.pi, 0.0)]
-    fam = [owner]
-    xmin, xmax, ymin, ymax = bounds
-    walls = disks["walls"]
-    for w, (dist, direction) in enumerate(((cx - xmin, math.pi), (xmax - cx, 0.0), (cy - ymin, -math.pi / 2), (ymax - cy, math.pi / 2))):
-        rows = np.flatnonzero(walls[:, w])
-        if rows.size:
-            c = dist[rows] / R[rows]
-            centre.append(np.full(rows.size, direction))
-            half.append(np.where(c <= -1.0, 2.0 * math.pi, np.arccos(np.clip(c, -1.0, 1.0))))
-            fam.append(rows)
-    centre_a, half_a = np.concatenate(centre), np.maximum(np.concatenate(half), PINCH_ANGLE)
-    return centre_a - half_a, centre_a + half_a, np.concatenate(fam)
-
-
-def small_world_tables(
-    cx: np.ndarray, cy: np.ndarray, R: np.ndarray, bounds: tuple[float, float, float, float], disks: dict[str, Any],
-    pinch: dict[int, list[float]], graze_sq: np.ndarray, start: tuple[float, float], goal: tuple[float, float],
-) -> SmallWorldTables:
+def small_world_tables(graph: Any, start: tuple[float, float], goal: tuple[float, float]) -> SmallWorldTables:
     """Every free tangent segment and arc of a small world, in one vectorised pass.
 
     Args:
-        cx, cy, R: (n,) the disks of :func:`tangent_graph.prepare_disks` (``disks``);
-        bounds: (xmin, xmax, ymin, ymax) of B; pinch: circle -> directions of its contact
-        points; graze_sq: (n,) R^2 (1 + GRAZE), the squared clearance a free segment keeps;
+        graph: the :class:`tangent_graph.TangentGraph` (its prepared disks ``cx, cy, R``,
+            ``bounds``, ``disks``, ``junctions``, blocked intervals and segment thresholds);
         start, goal: free points in B.
 
     Start and goal join the circles as radius-0 circles n and n + 1; each pair i < j has
     up to 4 candidate tangents (outer +-, inner +- when the disks are apart). A candidate is
-    kept when both ends are in B and on no blocked interval or contact point of their
-    circles, and it is free (|c_k - segment|^2 > graze_sq[k] in floats, run only against
-    the disks whose capsule around the centre segment c_i c_j - radius R_k + max(R_i, R_j)
-    - contains c_k: every tangent of the pair lies in the hull of D_i and D_j). Tangent
-    points become nodes 2, 3, ... in order of (circle, angle) (0 and 1: start and goal).
+    kept when both ends are in B (within the slack), not inside a blocked interval of their
+    circles (where many disks overlap, as a cheap first cut) nor exactly on a contact point,
+    and it is free by the test of :meth:`tangent_graph.TangentGraph._free_segments` (the
+    float slack, tiny disks exactly, the junction tests), run only against the disks whose
+    capsule around the centre segment c_i c_j - radius R_k + max(R_i, R_j) - contains c_k:
+    every tangent of the pair lies in the hull of D_i and D_j. Tangent points become nodes
+    2, 3, ... in order of (circle, angle) (0 and 1: start and goal).
     """
-    dcx, dcy, dR = cx, cy, R
+    dcx, dcy, dR = graph.cx, graph.cy, graph.R
+    bounds, disks, junctions = graph.bounds, graph.disks, graph.junctions
+    hit_sq, near_sq, tiny, sigma = graph._hit_sq, graph._near_sq, graph._tiny, graph.sigma
     n = len(dR)
     (sx, sy), (gx, gy) = start, goal
     rmax = float(dR.max()) if n else 0.0
@@ -133,21 +105,16 @@ def small_world_tables(
     a_out = np.arccos(np.clip((Ri - Rj) / safe, -1.0, 1.0))
     a_in = np.arccos(np.clip((Ri + Rj) / safe, -1.0, 1.0))
     # Blocked intervals of every circle (for the arcs, and circles with no free point).
-    # A tangent point on a blocked interval lies in another disk (the segment test refuses
-    # it), outside B (the box test) or at a contact point (tested here). Where many disks
-    # overlap, testing the points against the blocked intervals first is cheaper: it drops
-    # most candidates before the segment test.
-    blo, bhi, bfam = all_blocked_intervals(dcx, dcy, dR, bounds, disks)
+    blo, bhi, bfam, _ = graph._blocked
     full = np.zeros(n, dtype=bool)
     full[bfam[bhi - blo >= TWO_PI]] = True
     point_union = None
-    if n and (pinch or len(disks["nb_item"]) >= n):
-        pc = [(c, a) for c, angles in pinch.items() for a in angles]
-        pa = np.array([a for _, a in pc], dtype=float)
-        plo, phi, pfam = pa - 2.0 * PINCH_ANGLE, pa + 2.0 * PINCH_ANGLE, np.array([c for c, _ in pc], dtype=np.int64)
-        if len(disks["nb_item"]) >= n:
-            plo, phi, pfam = np.concatenate((plo, blo)), np.concatenate((phi, bhi)), np.concatenate((pfam, bfam))
-        point_union = AngleUnion(flat=(plo, phi, pfam, n))
+    if n and len(disks["nb_item"]) >= n:
+        # Where many disks overlap, a tangent point inside a blocked interval lies in another
+        # disk: dropping those first is cheaper than testing their segments. Contact points
+        # (pinch-wide intervals) are left to the exact side tests.
+        wide = (bhi - blo) > 4.0 * PINCH_HALF
+        point_union = AngleUnion(flat=(blo[wide], bhi[wide], bfam[wide], n))
     # valid candidates (flat index 4 p + t)
     overlap = np.zeros((n + 2, n + 2), dtype=bool)
     starts = disks["nb_start"]
@@ -170,13 +137,22 @@ def small_world_tables(
     bx, by = cx[j] + side * R[j] * ux, cy[j] + side * R[j] * uy
     angle_j = np.arctan2(by - cy[j], bx - cx[j])
     xmin, xmax, ymin, ymax = bounds
-    ok = (xmin <= bx) & (bx <= xmax) & (ymin <= by) & (by <= ymax) & (xmin <= ax) & (ax <= xmax) & (ymin <= ay) & (ay <= ymax)
+    sg = sigma
+    ok = (xmin - sg <= bx) & (bx <= xmax + sg) & (ymin - sg <= by) & (by <= ymax + sg) & (xmin - sg <= ax) & (ax <= xmax + sg) & (ymin - sg <= ay) & (ay <= ymax + sg)
     circle_i, circle_j = i < n, j < n
     if point_union is not None:
         ok &= ~(circle_i & point_union.contains(alpha, np.where(circle_i, i, 0)))
         ok &= ~(circle_j & point_union.contains(angle_j, np.where(circle_j, j, 0)))
-    # exact segment test against the disks in each pair's capsule
+    if junctions.pinched:
+        pinched = np.zeros(n + 2, dtype=bool)
+        pinched[junctions.pinched] = True
+        for e in np.flatnonzero(ok & (pinched[i] | pinched[j])).tolist():
+            for c, a_, x_, y_ in ((int(i[e]), float(alpha[e]), float(ax[e]), float(ay[e])), (int(j[e]), float(angle_j[e]), float(bx[e]), float(by[e]))):
+                if c < n and pinched[c] and not junctions.snapped_angles(c, [a_], [x_], [y_])[1][0]:
+                    ok[e] = False
+    # the segment test against the disks in each pair's capsule
     if n:
+        own_a, own_b = np.where(circle_i, i, -1), np.where(circle_j, j, -1)
         reach_p = np.maximum(Ri, Rj) + 1e-9 * (1.0 + max(bounds[1], bounds[3], rmax))
         ex_p, ey_p = dx / safe, dy / safe
         hit = np.zeros(len(cand), dtype=bool)
@@ -184,6 +160,7 @@ def small_world_tables(
         cand_of_pair = np.searchsorted(p[live], np.arange(P + 1))
         own_i = np.flatnonzero(I < n)
         rows = max(1, DENSE_LIMIT // n)
+        near_seg, near_disk = [], []
         for s in range(0, P, rows):
             e = min(P, s + rows)
             fx = dcx[None, :] - cx[I[s:e], None]
@@ -206,12 +183,30 @@ def small_world_tables(
             seg = live[seg]
             fx, fy = ax[seg] - dcx[k], ay[seg] - dcy[k]
             ddx, ddy = bx[seg] - ax[seg], by[seg] - ay[seg]
-            hit[seg[segment_offset_distance_sq(fx, fy, ddx, ddy) <= graze_sq[k]]] = True
+            D = segment_offset_distance_sq(fx, fy, ddx, ddy)
+            refused = D <= hit_sq[k]
+            close = ~refused & (D <= near_sq[k])
+            if close.any():
+                for q in np.flatnonzero(close & tiny[k]).tolist():
+                    src = disks["source"][k[q]]
+                    o = graph.world.obstacles[src]
+                    if not exact_segment_clear(float(ax[seg[q]]), float(ay[seg[q]]), float(bx[seg[q]]), float(by[seg[q]]), float(o[0]), float(o[1]), float(o[2]), graph.r):
+                        refused[q] = True
+                close &= ~refused
+                near_seg.append(seg[close])
+                near_disk.append(k[close])
+            hit[seg[refused]] = True
         ok &= ~hit
-    return _tables(n, goal, tests, i[ok], j[ok], alpha[ok], angle_j[ok], ax[ok], ay[ok], bx[ok], by[ok], blo, bhi, bfam)
+        if near_seg:
+            ns, nd = np.concatenate(near_seg), np.concatenate(near_disk)
+            junction_filter(ok, ns, nd, np.ones(len(ns), dtype=bool), ax, ay, bx, by, own_a, own_b, junctions, sg)
+        elif junctions.has_spoke.any():
+            empty = np.empty(0, dtype=np.int64)
+            junction_filter(ok, empty, empty, np.empty(0, dtype=bool), ax, ay, bx, by, own_a, own_b, junctions, sg)
+    return _tables(n, goal, tests, i[ok], j[ok], alpha[ok], angle_j[ok], ax[ok], ay[ok], bx[ok], by[ok], blo, bhi, bfam, junctions)
 
 
-def _tables(n, goal, tests, i, j, alpha, angle_j, ax, ay, bx, by, blo, bhi, bfam) -> SmallWorldTables:
+def _tables(n, goal, tests, i, j, alpha, angle_j, ax, ay, bx, by, blo, bhi, bfam, junctions) -> SmallWorldTables:
     """Nodes, per-node segment ends and per-circle arcs of the free segments (i, j)."""
     a_end, b_end = np.flatnonzero(i < n), np.flatnonzero(j < n)
     na = len(a_end)
@@ -240,16 +235,26 @@ def _tables(n, goal, tests, i, j, alpha, angle_j, ax, ay, bx, by, blo, bhi, bfam
     nxt = np.where(wrap, first[circle], k + 1)
     sweep = ang[nxt] - ang + np.where(wrap, TWO_PI, 0.0)
     arc_free = first[circle + 1] - first[circle] >= 2
+    xs, ys = np.concatenate((ax[a_end], bx[b_end]))[order], np.concatenate((ay[a_end], by[b_end]))[order]
+    test_ang, test_sweep = ang, sweep
+    if junctions.pinched and E:
+        # nodes next to a contact point: on their exact side of it, for the arc tests
+        shift = np.zeros(E)
+        for c in junctions.pinched:
+            lo_c, hi_c = int(first[c]), int(first[c + 1])
+            if hi_c > lo_c:
+                snapped, _ = junctions.snapped_angles(c, ang[lo_c:hi_c].tolist(), xs[lo_c:hi_c].tolist(), ys[lo_c:hi_c].tolist())
+                shift[lo_c:hi_c] = (np.array(snapped) - ang[lo_c:hi_c] + math.pi) % TWO_PI - math.pi
+        test_ang, test_sweep = ang + shift, sweep + shift[nxt] - shift
     if len(blo) and E:
         by_circle = np.argsort(bfam, kind="stable")
         ilo, iw = mod2pi(blo[by_circle]), (bhi - blo)[by_circle]
         istart = np.searchsorted(bfam[by_circle], np.arange(n + 1))
         owner, q = expand_ranges(istart[circle], istart[circle + 1] - istart[circle])
-        s = ang[owner]
-        meets = (mod2pi(s - ilo[q]) <= iw[q]) | (mod2pi(ilo[q] - s) <= sweep[owner])
+        s = test_ang[owner]
+        meets = (mod2pi(s - ilo[q]) <= iw[q]) | (mod2pi(ilo[q] - s) <= test_sweep[owner])
         arc_free[owner[meets]] = False
     gx, gy = goal
-    xs, ys = np.concatenate((ax[a_end], bx[b_end]))[order], np.concatenate((ay[a_end], by[b_end]))[order]
     from_start = np.flatnonzero((j == n) | (i == n))
     targets = np.where(i[from_start] == n, GOAL, node_a[from_start])
     return SmallWorldTables(

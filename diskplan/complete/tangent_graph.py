@@ -8,13 +8,14 @@ the circles (B is convex, so it never bends at a wall). :class:`TangentGraph` ho
 - nodes: the start, the goal and tangent points on circles (``(x, y)`` floats, rounded to
   a few ulps of the coordinates: approximate constructions);
 - segments: tangents start/goal-circle and circle-circle (2 outer ones, and 2 inner ones
-  when the disks are apart), kept when free: farther than R_k from every other centre
-  (floats, with a relative margin of :data:`GRAZE`, so that a segment through the contact
-  point of two touching disks is refused) and with both ends in B;
+  when the disks are apart), kept when free: no closer to any other disk than its radius
+  minus a float slack (:data:`SLACK_ULPS`; grazing is a limit of free paths), ends in B,
+  and meeting no junction segment of touching or overlapping disks or of a disk and a wall
+  (:mod:`junctions`, exact: the slack never opens a closed contact);
 - arcs between angularly consecutive nodes of a circle that meet no blocked interval of it
-  (where another disk covers the circle or the circle leaves B; intervals where the disks
-  touch exactly - decided with :func:`geometry.within_reach` / :func:`geometry.exact_sum_sign`
-  - are widened to :data:`PINCH_ANGLE` so that no arc passes a contact point).
+  (where another disk covers the circle or the circle leaves B; where the disks touch
+  exactly - decided with :func:`geometry.within_reach` / :func:`geometry.exact_sum_sign` -
+  the contact point blocks, and a node next to it lies on the side an exact test says).
 
 Laziness: a circle is *opened* (its tangents to the not yet opened circles and to the
 goal are made, then its arcs) only when the search first expands a node on it; every
@@ -42,18 +43,21 @@ from typing import Any
 import numpy as np
 
 from diskplan.collision.disk_set import DiskObstacleSet
-from diskplan.complete.angle_intervals import HIDE_MARGIN, PINCH_ANGLE, TWO_PI, in_intervals, mod2pi, staged_hidden, staged_unions
+from diskplan.complete.angle_intervals import HIDE_MARGIN, TWO_PI, in_intervals, mod2pi, staged_hidden, staged_unions
+from diskplan.complete.junctions import Junctions, blocked_table, junction_filter
+from diskplan.complete.polyline_check import exact_segment_clear
 from diskplan.complete.small_world_tangents import DENSE_LIMIT, small_world_tables
 from diskplan.geometry.index_arrays import expand_ranges
 from diskplan.geometry.kernels import segment_offset_distance_sq
 from diskplan.geometry.predicates import exact_sum_sign, within_reach
 from diskplan.world.world import World
 
-__all__ = ["GRAZE", "prepare_disks", "TangentGraph"]
+__all__ = ["SLACK_ULPS", "prepare_disks", "segment_slack", "TangentGraph"]
 
 
-#: a segment counts as free when |c_k - segment|^2 > R_k^2 (1 + GRAZE) for every other disk
-GRAZE = 1e-12
+#: the float segment test's slack, in ulps of the world's largest coordinate: a segment may
+#: graze a disk by this much (a limit of free paths; the junction tests keep contacts closed)
+SLACK_ULPS = 64.0
 #: up to this many disks, opening a circle tests every candidate (no hiding) and the
 #: geometry of all pairs is computed once
 SMALL_WORLD = 64
@@ -62,14 +66,15 @@ SMALL_WORLD = 64
 DENSE_PAIRS = 0
 
 
-def prepare_disks(world: World, gap_margin: float = 0.0) -> dict[str, Any]:
+def prepare_disks(world: World, gap_margin: float = 0.0, closed: tuple | list = ()) -> dict[str, Any]:
     """The C-space disks of ``world`` that matter, and which of them touch or overlap.
 
     The robot's radius r below is the world's planning radius R (``world.radius``).
 
     ``gap_margin`` >= 0 (a length): pairs and walls whose gap is at most this count as
-    touching (0: exact touching). A positive margin closes gaps too narrow for a polyline
-    to pass with the float margin it keeps (see :mod:`shortest_path`).
+    touching (0: exact touching). ``closed``: necks to close as well, rows ("disks", a, b)
+    or ("wall", a, w) of obstacle rows a, b and walls w (0 left, 1 right, 2 bottom, 3 top):
+    gaps no float polyline was found through (see :mod:`shortest`).
 
     Drops disks that cannot reach B, disks centred beyond a wall that touch it (or miss B)
     exactly (they meet B in one boundary point at most, so they do not change the infimum;
@@ -122,6 +127,14 @@ def prepare_disks(world: World, gap_margin: float = 0.0) -> dict[str, Any]:
             a, b = remap[a[pair_ok]], remap[b[pair_ok]]
             cx, cy, ro, R, source = cx[alive], cy[alive], ro[alive], R[alive], source[alive]
     n = len(R)
+    forced_walls = []
+    if closed:
+        where = {int(v): k for k, v in enumerate(source.tolist())}
+        extra = [(where[p], where[q]) for kind, p, q in closed if kind == "disks" and p in where and q in where]
+        forced_walls = [(where[p], int(w)) for kind, p, w in closed if kind == "wall" and p in where]
+        if extra:
+            a = np.concatenate((a, np.array([e[0] for e in extra], dtype=np.int64)))
+            b = np.concatenate((b, np.array([e[1] for e in extra], dtype=np.int64)))
     both_a = np.concatenate((a, b))
     both_b = np.concatenate((b, a))
     order = np.argsort(both_a, kind="stable")
@@ -137,7 +150,9 @@ def prepare_disks(world: World, gap_margin: float = 0.0) -> dict[str, Any]:
         ),
         axis=1,
     ).reshape(n, 4)
-    return dict(cx=cx, cy=cy, R=R, ro=ro, source=source, nb_start=nb_start, nb_item=nb_item, walls=walls, dropped=dropped, wall_contacts=wall_contacts)
+    for k, w in forced_walls:
+        walls[k, w] = True
+    return dict(cx=cx, cy=cy, R=R, ro=ro, source=source, nb_start=nb_start, nb_item=nb_item, walls=walls, dropped=dropped, wall_contacts=wall_contacts, forced_walls=forced_walls)
 
 
 def _outside_wall_contacts(cx, cy, ro, r, xmax, ymax, rows: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -199,6 +214,22 @@ def _overlap_pairs(cx, cy, ro, R, r, gap_margin: float = 0.0) -> tuple[np.ndarra
     return a[touching], b[touching]
 
 
+def segment_slack(cx: np.ndarray, cy: np.ndarray, R: np.ndarray, bounds: tuple[float, float, float, float]) -> tuple[float, np.ndarray, np.ndarray, np.ndarray]:
+    """The float segment test's thresholds: (sigma, hit_sq, near_sq, tiny).
+
+    sigma = :data:`SLACK_ULPS` ulps of the largest coordinate (of the box and the disks). A
+    segment is refused by disk k when its squared distance to c_k is <= hit_sq[k] =
+    (R_k - min(sigma, R_k / 2))^2, and passes *near* it when <= near_sq[k] = (R_k + sigma)^2
+    (then the junction tests look at it); ``tiny`` (R_k < 4 sigma) marks disks whose near
+    segments are decided exactly instead.
+    """
+    M = max(abs(b) for b in bounds)
+    if len(R):
+        M = max(M, float(np.max(np.maximum(np.abs(cx), np.abs(cy)) + R)))
+    sigma = SLACK_ULPS * float(np.finfo(float).eps) * M
+    return sigma, (R - np.minimum(sigma, 0.5 * R)) ** 2, (R + sigma) ** 2, R < 4.0 * sigma
+
+
 class TangentGraph:
     """The lazily built tangent graph of one world and one query (see the module docs).
 
@@ -208,6 +239,7 @@ class TangentGraph:
         start, goal: free positions in B (may lie on a wall).
         gap_margin: gaps (between disks, or a disk and a wall) of at most this length count
             as closed (:func:`prepare_disks`); 0: only exact touching.
+        closed: necks to close as well (:func:`prepare_disks`).
 
     Node 0 is the start, node 1 the goal. ``adjacency[u]`` lists ``(v, length, sweep)``:
     ``sweep`` is None for a segment, else the signed angle (counter-clockwise positive) of
@@ -216,13 +248,14 @@ class TangentGraph:
 
     START, GOAL = 0, 1
 
-    def __init__(self, world: World, start: tuple[float, float], goal: tuple[float, float], gap_margin: float = 0.0):
+    def __init__(self, world: World, start: tuple[float, float], goal: tuple[float, float], gap_margin: float = 0.0, closed: tuple | list = ()):
         self.world = world
         self.r = world.radius
         self.gap_margin = float(gap_margin)
+        self.closed = list(closed)
         (xmin, xmax), (ymin, ymax) = world.bounds
         self.bounds = (xmin, xmax, ymin, ymax)
-        disks = prepare_disks(world, self.gap_margin)
+        disks = prepare_disks(world, self.gap_margin, self.closed)
         self.disks = disks
         self.cx, self.cy, self.R = disks["cx"], disks["cy"], disks["R"]
         self.n = len(self.R)
@@ -245,9 +278,13 @@ class TangentGraph:
         self.start_expanded = False
         self.circles_opened = 0
         self.segment_tests = 0
-        self._pinch = self._pinch_angles()
+        self.junctions = Junctions(disks, self.r, self.bounds, world.Xmax, world.Ymax)
+        self.sigma, self._hit_sq, self._near_sq, self._tiny = segment_slack(self.cx, self.cy, self.R, self.bounds)
+        for k, slack in self.junctions.forced_near.items():
+            # a closed neck: every segment through it counts as near both sides
+            self._near_sq[k] = (self.R[k] + self.sigma + slack) ** 2
+        self._blocked = blocked_table(disks, self.junctions)
         self._rows = None
-        self._graze_sq = self.R**2 * (1.0 + GRAZE)
         # the grid of DiskObstacleSet finds the disks near each segment in large worlds
         self._grid_set = DiskObstacleSet(np.stack((self.cx, self.cy), 1), self.R, ((self.bounds[0], self.bounds[1]), (self.bounds[2], self.bounds[3]))) if self.n > SMALL_WORLD else None
 
@@ -280,52 +317,13 @@ class TangentGraph:
         """Node positions, shape (num_vertices(), 2) (a copy)."""
         return np.column_stack((self.x, self.y)) if self.x else np.empty((0, 2))
 
-    def _pinch_angles(self) -> dict[int, list[float]]:
-        """Directions (from its centre) where a circle touches another disk or a wall
-        (tangency within rounding): tangent points there are no nodes."""
-        out: dict[int, list[float]] = {}
-        starts, items = self.disks["nb_start"], self.disks["nb_item"]
-        owner = np.repeat(np.arange(self.n), np.diff(starts))
-        if len(items):
-            dx, dy = self.cx[items] - self.cx[owner], self.cy[items] - self.cy[owner]
-            d = np.hypot(dx, dy)
-            gap = d - self.R[owner] - self.R[items]
-            for k in np.flatnonzero(gap >= -1e-9 * (self.R[owner] + self.R[items])).tolist():
-                out.setdefault(int(owner[k]), []).append(math.atan2(dy[k], dx[k]))
-        xmin, xmax, ymin, ymax = self.bounds
-        for wall, (dist, direction) in enumerate(((self.cx - xmin, math.pi), (xmax - self.cx, 0.0), (self.cy - ymin, -math.pi / 2), (ymax - self.cy, math.pi / 2))):
-            close = self.disks["walls"][:, wall] & (dist >= self.R * (1.0 - 1e-9))
-            for i in np.flatnonzero(close).tolist():
-                out.setdefault(i, []).append(direction)
-        return out
-
     def blocked_intervals(self, i: int) -> tuple[np.ndarray, np.ndarray]:
-        """Closed angle intervals (lo, hi) of circle i covered by another disk or outside B.
-
-        Each is at least 2 * PINCH_ANGLE wide. A circle inside another disk or wholly
-        outside B gets one interval covering everything.
-        """
-        ci_x, ci_y, Ri = float(self.cx[i]), float(self.cy[i]), float(self.R[i])
-        s, e = self.disks["nb_start"][i], self.disks["nb_start"][i + 1]
-        k = self.disks["nb_item"][s:e]
-        centre, half = [], []
-        if len(k):
-            dx, dy = self.cx[k] - ci_x, self.cy[k] - ci_y
-            d = np.hypot(dx, dy)
-            cos_h = (Ri * Ri + d * d - self.R[k] ** 2) / (2.0 * Ri * np.maximum(d, 1e-300))
-            centre.append(np.arctan2(dy, dx))
-            half.append(np.arccos(np.clip(cos_h, -1.0, 1.0)) + np.where(cos_h <= -1.0, math.pi, 0.0))
-        xmin, xmax, ymin, ymax = self.bounds
-        walls = self.disks["walls"][i]
-        for reaches, dist, direction in zip(walls, (ci_x - xmin, xmax - ci_x, ci_y - ymin, ymax - ci_y), (math.pi, 0.0, -math.pi / 2, math.pi / 2)):
-            if reaches:
-                c = dist / Ri
-                centre.append(np.array([direction]))
-                half.append(np.array([math.pi * 2 if c <= -1.0 else math.acos(min(max(c, -1.0), 1.0))]))
-        if not centre:
-            return np.empty(0), np.empty(0)
-        centre_a, half_a = np.concatenate(centre), np.maximum(np.concatenate(half), PINCH_ANGLE)
-        return centre_a - half_a, centre_a + half_a
+        """Closed angle intervals (lo, hi) of circle i covered by another disk or outside B
+        (:func:`junctions.blocked_table`; a contact point is :data:`junctions.PINCH_HALF`
+        wide). A circle inside another disk or wholly outside B gets one interval covering
+        everything."""
+        lo, hi, _, start = self._blocked
+        return lo[start[i]:start[i + 1]], hi[start[i]:start[i + 1]]
 
     # -------------------------------------------------------------- expansion
     def expand(self, u: int) -> None:
@@ -406,15 +404,18 @@ class TangentGraph:
     def _free_segments(self, ax, ay, bx, by, own_a, own_b) -> np.ndarray:
         """(K,) bool: segment a-b is free of every disk but its own (-1: none), ends in B.
 
-        Free: |c_k - segment|^2 > R_k^2 (1 + GRAZE) for every other disk k. Small worlds
-        test every disk near the segments' source in one dense pass; large ones the disks of
-        the grid cells each segment crosses.
+        Free (see :func:`segment_slack`): farther than R_k - slack from every other disk k
+        (floats; tiny disks exactly), both ends in B within the slack, and meeting no junction
+        segment (:func:`junctions.junction_filter`, exact). Small worlds test every disk in
+        one dense pass; large ones the disks of the grid cells each segment crosses.
         """
         xmin, xmax, ymin, ymax = self.bounds
-        ok = (xmin <= bx) & (bx <= xmax) & (ymin <= by) & (by <= ymax) & (xmin <= ax) & (ax <= xmax) & (ymin <= ay) & (ay <= ymax)
+        sg = self.sigma
+        ok = (xmin - sg <= bx) & (bx <= xmax + sg) & (ymin - sg <= by) & (by <= ymax + sg) & (xmin - sg <= ax) & (ax <= xmax + sg) & (ymin - sg <= ay) & (ay <= ymax + sg)
         self.segment_tests += len(ax)
         if self.n == 0 or not ok.any():
             return ok
+        seg = disk = None
         if self.n > SMALL_WORLD and len(ax) * self.n > DENSE_PAIRS:
             rows = np.flatnonzero(ok)
             pairs = self._grid_set.near_segments(np.stack((ax[rows], ay[rows]), 1), np.stack((bx[rows], by[rows]), 1))
@@ -422,37 +423,54 @@ class TangentGraph:
                 seg, disk = pairs
                 disk = self._grid_set.source_index[disk]
                 seg = rows[seg]
-                fx, fy = ax[seg] - self.cx[disk], ay[seg] - self.cy[disk]
-                ddx, ddy = bx[seg] - ax[seg], by[seg] - ay[seg]
-                hit = (segment_offset_distance_sq(fx, fy, ddx, ddy) <= self._graze_sq[disk]) & (disk != own_a[seg]) & (disk != own_b[seg])
-                ok[seg[hit]] = False
-                return ok
-        near = np.arange(self.n)
-        kx, ky, kr2 = self.cx, self.cy, self._graze_sq
-        rows = max(1, DENSE_LIMIT // near.size)
-        for s in range(0, len(ax), rows):
-            sl = slice(s, s + rows)
-            fx = ax[sl, None] - kx[None, :]
-            fy = ay[sl, None] - ky[None, :]
-            ddx = (bx[sl] - ax[sl])[:, None]
-            ddy = (by[sl] - ay[sl])[:, None]
-            clear = segment_offset_distance_sq(fx, fy, ddx, ddy) - kr2[None, :]
-            own = (near[None, :] == own_a[sl, None]) | (near[None, :] == own_b[sl, None])
-            clear = np.where(own, np.inf, clear)
-            ok[sl] &= (clear > 0.0).all(axis=1)
+        if seg is None:  # every disk against every segment, in chunks of at most DENSE_LIMIT pairs
+            rows = np.flatnonzero(ok)
+            step = max(1, DENSE_LIMIT // self.n)
+            for s in range(step, len(rows), step):
+                self._free_segments_rows(ok, rows[s:s + step], ax, ay, bx, by, own_a, own_b)
+            rows = rows[:step]
+            seg, disk = expand_ranges(np.zeros(len(rows), dtype=np.int64), np.full(len(rows), self.n))
+            seg = rows[seg]
+        return self._free_pairs(ok, seg, disk, ax, ay, bx, by, own_a, own_b)
+
+    def _free_segments_rows(self, ok, rows, ax, ay, bx, by, own_a, own_b) -> None:
+        """:meth:`_free_pairs` of the segments ``rows`` against every disk (in place on ok)."""
+        seg, disk = expand_ranges(np.zeros(len(rows), dtype=np.int64), np.full(len(rows), self.n))
+        self._free_pairs(ok, rows[seg], disk, ax, ay, bx, by, own_a, own_b)
+
+    def _free_pairs(self, ok, seg, disk, ax, ay, bx, by, own_a, own_b) -> np.ndarray:
+        """The float test of the pairs (segment, disk) with the slack, tiny disks exactly,
+        then the junction tests (in place on ok, which is returned)."""
+        sg = self.sigma
+        mine = (disk != own_a[seg]) & (disk != own_b[seg])
+        seg, disk = seg[mine], disk[mine]
+        fx, fy = ax[seg] - self.cx[disk], ay[seg] - self.cy[disk]
+        D = segment_offset_distance_sq(fx, fy, bx[seg] - ax[seg], by[seg] - ay[seg])
+        hit = D <= self._hit_sq[disk]
+        near = ~hit & (D <= self._near_sq[disk])
+        if near.any():
+            tiny = near & self._tiny[disk]
+            for e in np.flatnonzero(tiny).tolist():
+                s, k = int(seg[e]), int(disk[e])
+                src = self.disks["source"][k]
+                o = self.world.obstacles[src]
+                if not exact_segment_clear(float(ax[s]), float(ay[s]), float(bx[s]), float(by[s]), float(o[0]), float(o[1]), float(o[2]), self.r):
+                    hit[e] = True
+            near &= ~hit
+        ok[seg[hit]] = False
+        junction_filter(ok, seg, disk, near, ax, ay, bx, by, own_a, own_b, self.junctions, sg)
         return ok
 
-    def _not_pinched(self, circles: np.ndarray, angles: np.ndarray) -> np.ndarray:
-        """(K,) bool: False where a tangent point lies within PINCH_ANGLE of a contact point."""
+    def _off_contact(self, circles: np.ndarray, xs: np.ndarray, ys: np.ndarray, angles: np.ndarray) -> np.ndarray:
+        """(K,) bool: False where a tangent point (x, y) on its circle lies exactly on a
+        contact point of that circle (decided by :meth:`junctions.Junctions.snapped_angles`)."""
         ok = np.ones(len(circles), dtype=bool)
-        if not self._pinch:
+        pinched = self.junctions.pinched
+        if not pinched:
             return ok
-        for k in range(len(circles)):
-            pinches = self._pinch.get(int(circles[k]))
-            if pinches:
-                for p in pinches:
-                    if abs((angles[k] - p + math.pi) % TWO_PI - math.pi) <= 2.0 * PINCH_ANGLE:
-                        ok[k] = False
+        for k in np.flatnonzero(np.isin(circles, pinched)).tolist():
+            _, keep = self.junctions.snapped_angles(int(circles[k]), [float(angles[k])], [float(xs[k])], [float(ys[k])])
+            ok[k] = keep[0]
         return ok
 
     def _test_and_add_point_segments(self, qx, qy, tx, ty, j, ang) -> None:
@@ -461,7 +479,7 @@ class TangentGraph:
             return
         m = len(tx)
         ok = self._free_segments(np.full(m, qx), np.full(m, qy), tx, ty, np.full(m, -1), j)
-        ok &= self._not_pinched(j, ang)
+        ok &= self._off_contact(j, tx, ty, ang)
         for k in np.flatnonzero(ok).tolist():
             jk = int(j[k])
             if jk < 0:
@@ -551,8 +569,6 @@ class TangentGraph:
         keep = ~in_intervals(alpha, own_lo, own_hi)
         if Ds:
             keep &= ~staged_hidden(alpha, target_near, (family < 0).astype(np.int64), Ds, unions)
-        if gd <= Ri:
-            keep[-2:] = False
         j, alpha, outer_kind = j[keep], alpha[keep], outer_kind[keep]
         ux, uy = np.cos(alpha), np.sin(alpha)
         ax = ci_x + Ri * ux
@@ -563,9 +579,9 @@ class TangentGraph:
         bx = np.where(j >= 0, self.cx[jj] + side * Rj * ux, gx)
         by = np.where(j >= 0, self.cy[jj] + side * Rj * uy, gy)
         ok = self._free_segments(ax, ay, bx, by, np.full(len(j), i), j)
-        ok &= self._not_pinched(np.full(len(j), i), alpha)
+        ok &= self._off_contact(np.full(len(j), i), ax, ay, alpha)
         angle_j = np.arctan2(by - self.cy[jj], bx - self.cx[jj])
-        ok &= np.where(j >= 0, self._not_pinched(jj, angle_j), True)
+        ok &= np.where(j >= 0, self._off_contact(jj, bx, by, angle_j), True)
         mine = self.circle_nodes.setdefault(i, [])
         idx = np.flatnonzero(ok)
         if idx.size:
@@ -597,12 +613,19 @@ class TangentGraph:
         ang = ang[order]
         start = ang
         end = np.append(ang[1:], ang[0] + TWO_PI)
+        test, span = start, end - start
+        if self.junctions.contacts(i):
+            # nodes next to a contact point: on their exact side of it, for the arc tests
+            ids = [nodes[k] for k in order.tolist()]
+            snapped, _ = self.junctions.snapped_angles(i, start.tolist(), [self.x[u] for u in ids], [self.y[u] for u in ids])
+            shift = (np.array(snapped) - start + math.pi) % TWO_PI - math.pi
+            test, span = start + shift, span + np.append(shift[1:], shift[:1]) - shift
         if own_lo.size:
             width = own_hi - own_lo
             lo = mod2pi(own_lo)
             # An arc (s, e) meets [lo, hi] iff s lies in it or it starts inside (s, e] (mod 2 pi).
-            s_in = mod2pi(start[:, None] - lo[None, :]) <= width[None, :]
-            starts_inside = mod2pi(lo[None, :] - start[:, None]) <= (end - start)[:, None]
+            s_in = mod2pi(test[:, None] - lo[None, :]) <= width[None, :]
+            starts_inside = mod2pi(lo[None, :] - test[:, None]) <= span[:, None]
             free = ~(s_in | starts_inside).any(axis=1)
         else:
             free = np.ones(len(start), dtype=bool)
@@ -620,7 +643,7 @@ class TangentGraph:
         pass (:func:`small_world_tangents.small_world_tables`); tangent points become nodes
         2, 3, ... in order of (circle, angle), and opening a circle then only writes its
         nodes' adjacency lists from the tables."""
-        tables = small_world_tables(self.cx, self.cy, self.R, self.bounds, self.disks, self._pinch, self._graze_sq, (self.x[0], self.y[0]), self.goal)
+        tables = small_world_tables(self, (self.x[0], self.y[0]), self.goal)
         self.segment_tests += tables.segment_tests
         # in place: the search holds these lists
         self.x.extend(tables.x)
