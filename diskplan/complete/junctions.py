@@ -112,7 +112,7 @@ class Junctions:
     """Junction segments and contact points of the prepared disks of one tangent graph.
 
     Args:
-        disks: :func:`tangent_graph.prepare_disks`' dict (``cx, cy, R, ro``, the CSR overlap
+        disks: :func:`prepared_disks.prepare_disks`' dict (``cx, cy, R, ro``, the CSR overlap
             lists ``nb_start, nb_item``, ``walls``).
         r: the planning radius; bounds: (xmin, xmax, ymin, ymax) of the float box of centres;
         X, Y: the workspace's size (the box of centres is [r, X - r] x [r, Y - r] exactly).

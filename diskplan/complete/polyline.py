@@ -553,7 +553,7 @@ def _param(graph, v: Visit, a: np.ndarray, b: np.ndarray) -> float:
 
 def _bend_at_wall_contacts(points, owner, contacts, delta, tolerance):
     """Bend every segment that runs along a wall through a point P where a disk touches the
-    wall from outside (``contacts`` rows (px, py, nx, ny), from :func:`tangent_graph.prepare_disks`;
+    wall from outside (``contacts`` rows (px, py, nx, ny), from :func:`prepared_disks.prepare_disks`;
     the graph leaves those disks out): a vertex at P + offset * (nx, ny), the inward normal.
 
     That disk lies beyond the wall line and meets it only at P; the two new segments meet
