@@ -391,3 +391,23 @@ def test_gap_wall_has_few_vertices():
     G, p, result = _solve(r, X, Y, obstacles, start, goal)
     _assert_good(r, X, Y, obstacles, start, goal, p, result)
     assert len(p) < 100
+
+
+@pytest.mark.parametrize("seed", range(40))
+def test_the_contact_graphs_contacts_give_the_same_disks(seed):
+    """The planner reuses the contact graph's touching pairs and wall contacts (the same
+    exact predicates) instead of finding them again: the prepared disks are identical,
+    on random worlds and on dyadic ones with exact tangencies and wall contacts."""
+    from complete_worlds import chain_world, dyadic_world, random_world
+
+    from diskplan.complete.contact_graph import ContactGraph
+    from diskplan.complete.prepared_disks import prepare_disks
+
+    world = [dyadic_world(seed, 3 + seed % 12, wall_points=seed % 4 == 0), random_world(seed, 5 + seed % 30), chain_world(seed, 3)][seed % 3]
+    if world is None:
+        return
+    w = World(world.robot_radius, world.xmax, world.ymax, world.obstacles)
+    cg = ContactGraph(w)
+    found, reused = prepare_disks(w), prepare_disks(w, contacts=(cg.touching, cg.wall_contacts))
+    for key in ("cx", "cy", "R", "ro", "source", "nb_start", "nb_item", "walls", "wall_contacts"):
+        assert np.array_equal(found[key], reused[key]), key

@@ -74,7 +74,9 @@ class AngleUnion:
         gap_lo, gap_hi = gap_lo[real], gap_hi[real]
         base = 2.0 * TWO_PI * np.arange(self.count)
         open_gap = ((gap_lo[None, :] < (base + TWO_PI)[:, None]) & (gap_hi[None, :] > base[:, None])).any(axis=1)
-        self.covers = bool((self.full | ~open_gap).all())
+        #: per family: whether its union covers every angle
+        self.covered = self.full | ~open_gap
+        self.covers = bool(self.covered.all())
 
     def contains(self, angles: np.ndarray, family: np.ndarray) -> np.ndarray:
         """(K,) bool for angles (K,) of the given families (K,) ints."""

@@ -463,8 +463,12 @@ def _offsets(graph, elements: list, delta0: float, budget: float, theta_scale: f
     fresh = [v for v in visits if v.reach < 0.0]
     if fresh:
         # the first round: every visit's neighbours in one pass, within the largest reach
-        theta = MAX_CHORD_ANGLE
-        big = max(delta0 + (float(graph.R[v.i]) + delta0) * (1.0 / math.cos(0.5 * theta) - 1.0) for v in fresh)
+        # (its offsets and chord angles only shrink in later rounds)
+        big = 0.0
+        for v in fresh:
+            R = float(graph.R[v.i])
+            theta = min(MAX_CHORD_ANGLE, C * R ** (-1.0 / 3.0) * theta_scale)
+            big = max(big, delta0 + (R + delta0) * (1.0 / math.cos(0.5 * theta) - 1.0))
         for v, found in zip(fresh, neighbours_many(graph, [v.i for v in fresh], big)):
             v.near, v.reach = found, big
     for idx, v in enumerate(elements):

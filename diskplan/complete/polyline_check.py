@@ -23,6 +23,8 @@ __all__ = ["exact_segment_clear", "ExactPolylineChecker"]
 
 #: relative rounding bound of the float squared distance (far above its ~10 roundings)
 _FILTER = 1e-13
+#: polylines with at most this many (segment, disk) pairs are checked in plain floats
+SCALAR_PAIRS = 256
 
 
 def exact_segment_clear(ax: float, ay: float, bx: float, by: float, cx: float, cy: float, ro: float, r: float) -> bool:
@@ -58,6 +60,7 @@ class ExactPolylineChecker:
         self.R2 = self.R * self.R
         self.Rmax = float(self.R.max()) if len(self.R) else 0.0
         self.exact_tests = 0
+        self._lists = (self.cx.tolist(), self.cy.tolist(), self.ro.tolist(), self.R2.tolist(), order.tolist(), self.r)
 
     def vertex_outside(self, points: np.ndarray) -> np.ndarray:
         """Indices of the vertices of ``points`` (m, 2) outside the closed box."""
@@ -76,6 +79,9 @@ class ExactPolylineChecker:
         m = len(points) - 1
         hits: dict[int, list[int]] = {}
         if m <= 0 or len(self.R) == 0:
+            return bad_vertices, hits
+        if m * len(self.R) <= SCALAR_PAIRS:
+            self._failures_scalar(points.tolist(), hits, fragile)
             return bad_vertices, hits
         ax, ay = points[:-1, 0], points[:-1, 1]
         bx, by = points[1:, 0], points[1:, 1]
@@ -108,6 +114,33 @@ class ExactPolylineChecker:
             elif fragile is not None:
                 fragile.setdefault(s, []).append(int(self.order[k]))
         return bad_vertices, hits
+
+    def _failures_scalar(self, points: list, hits: dict, fragile: dict | None) -> None:
+        """:meth:`failures`' segment tests in plain floats (few segments and disks: numpy's
+        per-call cost would dominate), the same filter and exact fallback."""
+        cx, cy, ro, R2, order, r = self._lists
+        for s in range(len(points) - 1):
+            (ax, ay), (bx, by) = points[s], points[s + 1]
+            dx, dy = bx - ax, by - ay
+            length_sq = dx * dx + dy * dy
+            for k in range(len(cx)):
+                fx, fy = ax - cx[k], ay - cy[k]
+                t = -(fx * dx + fy * dy) / length_sq if length_sq > 0.0 else 0.0
+                t = 0.0 if t < 0.0 else 1.0 if t > 1.0 else t
+                ex, ey = fx + t * dx, fy + t * dy
+                gap = ex * ex + ey * ey - R2[k]
+                size = abs(fx) + abs(fy) + abs(dx) + abs(dy)
+                bound = _FILTER * (size * size + R2[k]) + 1e-300
+                if gap > bound and gap == gap:
+                    continue
+                if gap < -bound:
+                    hits.setdefault(s, []).append(order[k])
+                    continue
+                self.exact_tests += 1
+                if not exact_segment_clear(ax, ay, bx, by, cx[k], cy[k], ro[k], r):
+                    hits.setdefault(s, []).append(order[k])
+                elif fragile is not None:
+                    fragile.setdefault(s, []).append(order[k])
 
     def is_free(self, points: np.ndarray) -> bool:
         """Whether the whole polyline passes."""

@@ -45,6 +45,8 @@ __all__ = ["NECK_ULPS", "Fixed", "Visit", "common_tangent", "neighbours", "neigh
 NECK_ULPS = 1024.0
 #: a chord narrower than this (radians) is not halved further near a neighbour
 MIN_CHORD_ANGLE = 1e-10
+#: up to this many (piece or circle, disk) pairs the distances are plain floats
+SCALAR_PIECES = 64
 _EPS = float(np.finfo(float).eps)
 _WALL_DIRECTIONS = (math.pi, 0.0, -0.5 * math.pi, 0.5 * math.pi)
 
@@ -123,6 +125,8 @@ def neighbours(graph, i: int, reach: float) -> list[tuple]:
     """What circle i's grown polygon could meet: ("disk", direction, distance d, R_k, k) for
     the other disks with d - R_k - R_i < reach (overlapping ones too), ("wall", outward
     normal direction, distance from c_i to the wall line, w) for walls closer than R_i + reach."""
+    if graph.n <= SCALAR_PIECES:
+        return neighbours_scalar(graph, i, reach)
     cx, cy, R = float(graph.cx[i]), float(graph.cy[i]), float(graph.R[i])
     found = []
     if graph.n > 1:
@@ -142,6 +146,8 @@ def neighbours_many(graph, circles: list[int], reach: float) -> list[list[tuple]
     """:func:`neighbours` of several circles at once (one reach for all, an upper bound)."""
     if not circles:
         return []
+    if len(circles) * graph.n <= SCALAR_PIECES:
+        return [neighbours_scalar(graph, i, reach) for i in circles]
     idx = np.array(circles)
     cx, cy, R = graph.cx, graph.cy, graph.R
     dx, dy = cx[None, :] - cx[idx, None], cy[None, :] - cy[idx, None]
@@ -161,6 +167,23 @@ def neighbours_many(graph, circles: list[int], reach: float) -> list[list[tuple]
                 found.append(("wall", _WALL_DIRECTIONS[w], dist, w))
         out.append(found)
     return out
+
+
+def neighbours_scalar(graph, i: int, reach: float) -> list[tuple]:
+    """:func:`neighbours` in plain floats (a few disks)."""
+    cx, cy, R = graph.cx, graph.cy, graph.R
+    ci_x, ci_y, Ri = float(cx[i]), float(cy[i]), float(R[i])
+    found = []
+    for k in range(graph.n):
+        dx, dy = float(cx[k]) - ci_x, float(cy[k]) - ci_y
+        d = math.hypot(dx, dy)
+        if k != i and d > 0.0 and d - float(R[k]) - Ri < reach:
+            found.append(("disk", math.atan2(dy, dx), d, float(R[k]), k))
+    xmin, xmax, ymin, ymax = graph.bounds
+    for w, dist in enumerate((ci_x - xmin, xmax - ci_x, ci_y - ymin, ymax - ci_y)):
+        if dist - Ri < reach:
+            found.append(("wall", _WALL_DIRECTIONS[w], dist, w))
+    return found
 
 
 def arc_angle(direction: float, a_in: float, side: int) -> float:
@@ -295,7 +318,9 @@ def _arc_point_distance(cx: float, cy: float, R: float, a_in: float, sweep_signe
 
 def piece_distances(graph, pieces: list[tuple]) -> np.ndarray:
     """(len(pieces), n) distances from every prepared disk's centre to every piece of the
-    optimum (segments and arcs), in one pass per kind."""
+    optimum (segments and arcs), in one pass per kind (in plain floats for a few disks)."""
+    if len(pieces) * graph.n <= SCALAR_PIECES:
+        return np.array([[_piece_distance(graph, piece, k) for k in range(graph.n)] for piece in pieces]).reshape(len(pieces), graph.n)
     cx, cy = graph.cx, graph.cy
     out = np.empty((len(pieces), graph.n))
     segs = [p for p, piece in enumerate(pieces) if piece[0] == "seg"]
@@ -322,6 +347,26 @@ def piece_distances(graph, pieces: list[tuple]) -> np.ndarray:
     return out
 
 
+def _piece_distance(graph, piece: tuple, k: int) -> float:
+    """Distance from the centre of prepared disk k to one piece of the optimum (floats)."""
+    px, py = float(graph.cx[k]), float(graph.cy[k])
+    if piece[0] == "seg":
+        _, ax, ay, bx, by, _, _ = piece
+        dx, dy = bx - ax, by - ay
+        length_sq = dx * dx + dy * dy
+        t = ((px - ax) * dx + (py - ay) * dy) / length_sq if length_sq > 0.0 else 0.0
+        t = 0.0 if t < 0.0 else 1.0 if t > 1.0 else t
+        return math.hypot(px - (ax + t * dx), py - (ay + t * dy))
+    _, i, a_in, sw = piece
+    ci_x, ci_y, Ri = float(graph.cx[i]), float(graph.cy[i]), float(graph.R[i])
+    side = 1.0 if sw >= 0.0 else -1.0
+    u = (side * (math.atan2(py - ci_y, px - ci_x) - a_in)) % (2.0 * math.pi)
+    if u <= abs(sw):
+        return abs(math.hypot(px - ci_x, py - ci_y) - Ri)
+    a_out = a_in + sw
+    return min(math.hypot(px - ci_x - Ri * math.cos(a_in), py - ci_y - Ri * math.sin(a_in)), math.hypot(px - ci_x - Ri * math.cos(a_out), py - ci_y - Ri * math.sin(a_out)))
+
+
 # --------------------------------------------------------------------------------- necks
 def find_necks(graph, pieces: list[tuple], neck_gap: float, dists: np.ndarray) -> list[tuple]:
     """Where the optimum passes a gap narrower than ``neck_gap``.
@@ -340,11 +385,14 @@ def find_necks(graph, pieces: list[tuple], neck_gap: float, dists: np.ndarray) -
     partners = graph.junctions.partners
     xmin, xmax, ymin, ymax = graph.bounds
     wall_gap = np.stack((cx - R - xmin, xmax - cx - R, cy - R - ymin, ymax - cy - R), 1)
-    near_wall = wall_gap.min(axis=1) <= neck_gap
+    near_wall = (wall_gap <= neck_gap) & ~graph.disks["walls"]
     close_all = dists - R[None, :] <= 2.0 * neck_gap
     # a neck needs two close disks, or a close disk near a wall
-    candidates = np.flatnonzero((close_all.sum(axis=1) >= 2) | (close_all & near_wall[None, :]).any(axis=1))
+    candidates = np.flatnonzero((close_all.sum(axis=1) >= 2) | (close_all & near_wall.any(axis=1)[None, :]).any(axis=1))
     found = []
+    if candidates.size == 0:
+        return found
+    wall_rows = {k: [w for w in range(4) if near_wall[k, w]] for k in np.flatnonzero(near_wall.any(axis=1)).tolist()}
     for p in candidates.tolist():
         piece = pieces[p]
         close = np.flatnonzero(close_all[p]).tolist()
@@ -352,8 +400,9 @@ def find_necks(graph, pieces: list[tuple], neck_gap: float, dists: np.ndarray) -
             close.append(piece[1])
         for pos, k in enumerate(close):
             ck, Rk = (float(cx[k]), float(cy[k])), float(R[k])
+            pk = partners[k]
             for m in close[pos + 1:]:
-                if m in partners[k]:
+                if m in pk:
                     continue
                 ex, ey = float(cx[m]) - ck[0], float(cy[m]) - ck[1]
                 d = math.hypot(ex, ey)
@@ -364,10 +413,8 @@ def find_necks(graph, pieces: list[tuple], neck_gap: float, dists: np.ndarray) -
                 hit = _near_point(piece, ck[0] + reach * ex / d, ck[1] + reach * ey / d, 2.0 * neck_gap + 8.0 * ulp_of(*ck, d), graph)
                 if hit is not None:
                     found.append((p, hit[0], "disks", k, m, hit[1]))
-            for w in range(4):
-                if graph.disks["walls"][k, w] or wall_gap[k, w] > neck_gap:
-                    continue
-                g = 0.5 * wall_gap[k, w]
+            for w in wall_rows.get(k, ()):
+                g = 0.5 * float(wall_gap[k, w])
                 X = ((ck[0] - Rk - g, ck[1]), (ck[0] + Rk + g, ck[1]), (ck[0], ck[1] - Rk - g), (ck[0], ck[1] + Rk + g))[w]
                 hit = _near_point(piece, X[0], X[1], 2.0 * neck_gap + 8.0 * ulp_of(*ck, Rk), graph)
                 if hit is not None:

@@ -16,13 +16,16 @@ from diskplan.geometry.index_arrays import expand_ranges
 from diskplan.geometry.predicates import exact_sum_sign, within_reach
 from diskplan.world.world import World
 
-__all__ = ["SLACK_ULPS", "prepare_disks", "segment_slack"]
+__all__ = ["SLACK_ULPS", "WALL_NAMES", "prepare_disks", "segment_slack"]
+
+#: the walls in the order of the ``walls`` columns (the contact graph's names)
+WALL_NAMES = ("left", "right", "bottom", "top")
 
 
 #: the float segment test's slack, in ulps of the world's largest coordinate: a segment may
 #: graze a disk by this much (a limit of free paths; the junction tests keep contacts closed)
 SLACK_ULPS = 64.0
-def prepare_disks(world: World, gap_margin: float = 0.0, closed: tuple | list = ()) -> dict[str, Any]:
+def prepare_disks(world: World, gap_margin: float = 0.0, closed: tuple | list = (), contacts: tuple | None = None) -> dict[str, Any]:
     """The C-space disks of ``world`` that matter, and which of them touch or overlap.
 
     The robot's radius r below is the world's planning radius R (``world.radius``).
@@ -30,7 +33,11 @@ def prepare_disks(world: World, gap_margin: float = 0.0, closed: tuple | list = 
     ``gap_margin`` >= 0 (a length): pairs and walls whose gap is at most this count as
     touching (0: exact touching). ``closed``: necks to close as well, rows ("disks", a, b)
     or ("wall", a, w) of obstacle rows a, b and walls w (0 left, 1 right, 2 bottom, 3 top):
-    gaps no float polyline was found through (see :mod:`shortest`).
+    gaps no float polyline was found through (see :mod:`shortest`). ``contacts``: the
+    world's touching pairs and wall contacts, decided already (a
+    :class:`contact_graph.ContactGraph`'s ``touching`` (k, 2) rows and ``wall_contacts``
+    [(row, wall name)]): the same exact predicates, so they are reused instead of found
+    again (only with no gap margin).
 
     Drops disks that cannot reach B, disks centred beyond a wall that touch it (or miss B)
     exactly (they meet B in one boundary point at most, so they do not change the infimum;
@@ -57,7 +64,16 @@ def prepare_disks(world: World, gap_margin: float = 0.0, closed: tuple | list = 
     keep[touching] = False
     source = np.flatnonzero(keep)
     cx, cy, ro, R = cx[keep], cy[keep], ro[keep], R[keep]
-    a, b = _overlap_pairs(cx, cy, ro, R, r, gap_margin)
+    where_kept = None
+    if contacts is not None and not gap_margin:
+        where_kept = np.full(len(obstacles), -1, dtype=np.int64)
+        where_kept[source] = np.arange(len(source))
+        pairs = np.asarray(contacts[0], dtype=np.int64).reshape(-1, 2)
+        a, b = where_kept[pairs[:, 0]], where_kept[pairs[:, 1]]
+        both = (a >= 0) & (b >= 0)
+        a, b = a[both], b[both]
+    else:
+        a, b = _overlap_pairs(cx, cy, ro, R, r, gap_margin)
     dropped = 0
     if len(a):
         # b inside a: |c_a - c_b| <= R_a - R_b = r_a - r_b, exactly (and the mirror case).
@@ -93,9 +109,28 @@ def prepare_disks(world: World, gap_margin: float = 0.0, closed: tuple | list = 
             b = np.concatenate((b, np.array([e[1] for e in extra], dtype=np.int64)))
     both_a = np.concatenate((a, b))
     both_b = np.concatenate((b, a))
-    order = np.argsort(both_a, kind="stable")
+    order = np.argsort(both_a * max(n, 1) + both_b, kind="stable")  # canonical: by disk, then partner
     nb_item = both_b[order]
     nb_start = np.searchsorted(both_a[order], np.arange(n + 1))
+    if where_kept is not None:
+        walls = np.zeros((n, 4), dtype=bool)
+        local = np.full(len(obstacles), -1, dtype=np.int64)
+        local[source] = np.arange(n)
+        for row, name in contacts[1]:
+            k = local[row]
+            if k >= 0:
+                walls[k, WALL_NAMES.index(name)] = True
+    else:
+        walls = _wall_flags(cx, cy, ro, r, xmax, ymax, gap_margin)
+    for k, w in forced_walls:
+        walls[k, w] = True
+    return dict(cx=cx, cy=cy, R=R, ro=ro, source=source, nb_start=nb_start, nb_item=nb_item, walls=walls, dropped=dropped, wall_contacts=wall_contacts, forced_walls=forced_walls)
+
+
+def _wall_flags(cx, cy, ro, r, xmax, ymax, gap_margin) -> np.ndarray:
+    """(n, 4) bool: the disk reaches the left, right, bottom, top wall line (gap at most
+    gap_margin), exactly."""
+    n = len(cx)
     rr, gm = np.full(n, r), np.full(n, float(gap_margin))
     walls = np.stack(
         (
@@ -106,9 +141,7 @@ def prepare_disks(world: World, gap_margin: float = 0.0, closed: tuple | list = 
         ),
         axis=1,
     ).reshape(n, 4)
-    for k, w in forced_walls:
-        walls[k, w] = True
-    return dict(cx=cx, cy=cy, R=R, ro=ro, source=source, nb_start=nb_start, nb_item=nb_item, walls=walls, dropped=dropped, wall_contacts=wall_contacts, forced_walls=forced_walls)
+    return walls
 
 
 def _outside_wall_contacts(cx, cy, ro, r, xmax, ymax, rows: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

@@ -35,6 +35,8 @@ __all__ = ["CHECK_EVERY", "shortest_path", "ShortestPathPlanner"]
 
 #: the termination condition is asked every this many expansions
 CHECK_EVERY = 64
+#: entries of the A* heap looked at for circles to open together with the one needed
+SOON = 63
 #: searches (the first and those after closing necks or banning edges) before giving up
 MAX_SEARCHES = 6
 
@@ -47,6 +49,7 @@ def shortest_path(
     clearance: float,
     length_tolerance: float = 1e-3,
     termination: TerminationCondition | None = None,
+    contacts: tuple | None = None,
 ) -> tuple[TangentGraph, list[tuple[float, float]], PlannerResult]:
     """The shortest free path from start to goal, as a strictly free polyline.
 
@@ -59,6 +62,8 @@ def shortest_path(
         length_tolerance: len(p) <= (1 + length_tolerance) * optimal_length.
         termination: asked every :data:`CHECK_EVERY` expansions (None: no limit); started
             here if it was not.
+        contacts: the world's touching pairs and wall contacts when known already (a
+            :class:`contact_graph.ContactGraph`'s ``(touching, wall_contacts)``): reused.
 
     Returns:
         ``(G, p, result)``: the part of the tangent graph built (``G.draw(ax)``); the path as
@@ -77,7 +82,7 @@ def shortest_path(
     tolerance = float(length_tolerance)
     if not tolerance > 0.0:
         raise ValueError(f"length_tolerance must be positive, got {length_tolerance!r}")
-    graph = TangentGraph(world, start, goal)
+    graph = TangentGraph(world, start, goal, contacts=contacts)
     details: dict[str, Any] = {}
 
     def result(solved: bool, reason: str, expansions: int, path: list, optimum: float | None) -> PlannerResult:
@@ -123,7 +128,7 @@ def shortest_path(
                 if row not in closed:
                     closed.append(row)
             details["closed_necks"] = list(closed)
-            graph = TangentGraph(world, start, goal, closed=closed)
+            graph = TangentGraph(world, start, goal, closed=closed, contacts=contacts)
             banned = set()
             continue
         banned.update(real.ban)
@@ -170,6 +175,12 @@ def _astar(graph: TangentGraph, banned: set, termination: TerminationCondition |
     h = graph.h
     heap = [(h[TangentGraph.START], 0.0, TangentGraph.START)]
     adjacency = graph.adjacency
+
+    def soon():
+        # the heap's first levels hold its smallest keys (not in order): a cheap guess at
+        # what comes next, best first
+        return [v for _, _, v in sorted(heap[:SOON])]
+
     while heap:
         _, gu, u = heapq.heappop(heap)
         if u in closed:
@@ -187,7 +198,7 @@ def _astar(graph: TangentGraph, banned: set, termination: TerminationCondition |
             stop = termination.reason(expansions)
             if stop is not None:
                 return None, None, None, expansions, stop
-        graph.expand(u)
+        graph.expand(u, soon)
         for v, w, sweep in adjacency[u]:
             if v in closed or (banned and ((u, v) in banned or (v, u) in banned)):
                 continue
@@ -213,4 +224,6 @@ class ShortestPathPlanner(Planner):
 
     def solve(self, start, goal, termination, rng):
         s = self.setup
-        return shortest_path(s.world, start[:2], goal[:2], clearance=s.clearance, length_tolerance=s.length_tolerance, termination=termination)
+        cg = s.contact_graph
+        contacts = (cg.touching, cg.wall_contacts) if cg is not None else None
+        return shortest_path(s.world, start[:2], goal[:2], clearance=s.clearance, length_tolerance=s.length_tolerance, termination=termination, contacts=contacts)

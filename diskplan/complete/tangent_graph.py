@@ -43,8 +43,9 @@ from typing import Any
 import numpy as np
 
 from diskplan.collision.disk_set import DiskObstacleSet
-from diskplan.complete.angle_intervals import HIDE_MARGIN, TWO_PI, in_intervals, mod2pi, staged_hidden, staged_unions
+from diskplan.complete.angle_intervals import HIDE_MARGIN, TWO_PI, mod2pi, staged_hidden, staged_unions
 from diskplan.complete.junctions import Junctions, blocked_table, junction_filter
+from diskplan.complete.openings import CircleOpenings
 from diskplan.complete.polyline_check import exact_segment_clear
 from diskplan.complete.prepared_disks import SLACK_ULPS, prepare_disks, segment_slack
 from diskplan.complete.small_world_tangents import DENSE_LIMIT, small_world_tables
@@ -58,12 +59,30 @@ __all__ = ["SLACK_ULPS", "SMALL_WORLD", "prepare_disks", "segment_slack", "Tange
 #: up to this many disks, opening a circle tests every candidate (no hiding) and the
 #: geometry of all pairs is computed once
 SMALL_WORLD = 64
+#: circles opened together in a large world (the one the search needs and those of the next
+#: nodes it is likely to expand)
+BATCH = 4
 #: large worlds test segments through the grid when (segments x disks) exceeds this (the dense
 #: pass measured slower on forest_300 even at 2^15 pairs)
 DENSE_PAIRS = 0
 
 
-class TangentGraph:
+def _wall_exit(px: float, py: float, D: float, shift: float, bounds: tuple[float, float, float, float]) -> tuple[list[float], list[float]]:
+    """Angles psi - shift for which the point p + D (cos psi, sin psi) lies outside B (shrunk
+    by HIDE_MARGIN at both ends)."""
+    xmin, xmax, ymin, ymax = bounds
+    lo, hi = [], []
+    for dist, direction in ((px - xmin, math.pi), (xmax - px, 0.0), (py - ymin, -math.pi / 2), (ymax - py, math.pi / 2)):
+        a = dist / D
+        if a >= 1.0:
+            continue
+        w = math.pi if a <= -1.0 else math.acos(a)
+        lo.append(direction - shift - w + HIDE_MARGIN)
+        hi.append(direction - shift + w - HIDE_MARGIN)
+    return lo, hi
+
+
+class TangentGraph(CircleOpenings):
     """The lazily built tangent graph of one world and one query (see the module docs).
 
     Args:
@@ -73,6 +92,8 @@ class TangentGraph:
         gap_margin: gaps (between disks, or a disk and a wall) of at most this length count
             as closed (:func:`prepare_disks`); 0: only exact touching.
         closed: necks to close as well (:func:`prepare_disks`).
+        contacts: the world's touching pairs and wall contacts when known already
+            (:func:`prepare_disks`; from the contact graph).
 
     Node 0 is the start, node 1 the goal. ``adjacency[u]`` lists ``(v, length, sweep)``:
     ``sweep`` is None for a segment, else the signed angle (counter-clockwise positive) of
@@ -81,14 +102,14 @@ class TangentGraph:
 
     START, GOAL = 0, 1
 
-    def __init__(self, world: World, start: tuple[float, float], goal: tuple[float, float], gap_margin: float = 0.0, closed: tuple | list = ()):
+    def __init__(self, world: World, start: tuple[float, float], goal: tuple[float, float], gap_margin: float = 0.0, closed: tuple | list = (), contacts: tuple | None = None):
         self.world = world
         self.r = world.radius
         self.gap_margin = float(gap_margin)
         self.closed = list(closed)
         (xmin, xmax), (ymin, ymax) = world.bounds
         self.bounds = (xmin, xmax, ymin, ymax)
-        disks = prepare_disks(world, self.gap_margin, self.closed)
+        disks = prepare_disks(world, self.gap_margin, self.closed, contacts)
         self.disks = disks
         self.cx, self.cy, self.R = disks["cx"], disks["cy"], disks["R"]
         self.n = len(self.R)
@@ -117,7 +138,10 @@ class TangentGraph:
             # a closed neck: every segment through it counts as near both sides
             self._near_sq[k] = (self.R[k] + self.sigma + slack) ** 2
         self._blocked = blocked_table(disks, self.junctions)
-        self._rows = None
+        starts, items = disks["nb_start"], disks["nb_item"]
+        owner = np.repeat(np.arange(self.n), np.diff(starts))
+        self._partner_keys = np.sort(owner * self.n + items)
+        self._cgrid = None  # the grid of centres (large worlds, made on first use)
         # the grid of DiskObstacleSet finds the disks near each segment in large worlds
         self._grid_set = DiskObstacleSet(np.stack((self.cx, self.cy), 1), self.R, ((self.bounds[0], self.bounds[1]), (self.bounds[2], self.bounds[3]))) if self.n > SMALL_WORLD else None
 
@@ -135,6 +159,11 @@ class TangentGraph:
 
     def __len__(self) -> int:
         return len(self.x)
+
+    @staticmethod
+    def small_world() -> int:
+        """:data:`SMALL_WORLD` (read when called, so that tests may change it)."""
+        return SMALL_WORLD
 
     # The graph interface of graph.Graph, for code that handles every planner's G alike.
     def num_vertices(self) -> int:
@@ -159,8 +188,13 @@ class TangentGraph:
         return lo[start[i]:start[i + 1]], hi[start[i]:start[i + 1]]
 
     # -------------------------------------------------------------- expansion
-    def expand(self, u: int) -> None:
-        """Make everything the search needs before relaxing node u's edges."""
+    def expand(self, u: int, soon=None) -> None:
+        """Make everything the search needs before relaxing node u's edges.
+
+        ``soon``: when u's circle must be opened in a large world, a callable giving nodes the
+        search is likely to expand next (best first); the unopened circles among them are
+        opened in the same batch (up to :data:`BATCH` circles), since one opening costs
+        mostly fixed overhead."""
         if u == self.START:
             if not self.start_expanded:
                 self.start_expanded = True
@@ -173,8 +207,17 @@ class TangentGraph:
         if i >= 0 and not self._open_flags[i]:
             if self.n <= SMALL_WORLD:
                 self._open_small(i)
-            else:
-                self._open_circle(i)
+                return
+            batch = [i]
+            if soon is not None and BATCH > 1:
+                flags, circle = self._open_flags, self.circle
+                for v in soon():
+                    c = circle[v]
+                    if c >= 0 and not flags[c] and c not in batch:
+                        batch.append(c)
+                        if len(batch) == BATCH:
+                            break
+            self._open_circles(batch)
 
     def _hider_order(self, px: float, py: float, exclude: int):
         """Offsets, distances, N = d - R, F = d + R from point p to every disk (inf for
@@ -188,19 +231,6 @@ class TangentGraph:
         order = np.argsort(F, kind="stable")
         return dx, dy, d, N, F, order
 
-    def _wall_exit_intervals(self, px: float, py: float, D: float, shift: float) -> tuple[list[float], list[float]]:
-        """Angles psi - shift for which the point p + D (cos psi, sin psi) lies outside B."""
-        xmin, xmax, ymin, ymax = self.bounds
-        lo, hi = [], []
-        for dist, direction in ((px - xmin, math.pi), (xmax - px, 0.0), (py - ymin, -math.pi / 2), (ymax - py, math.pi / 2)):
-            a = dist / D
-            if a >= 1.0:
-                continue
-            w = math.pi if a <= -1.0 else math.acos(a)
-            lo.append(direction - shift - w + HIDE_MARGIN)
-            hi.append(direction - shift + w - HIDE_MARGIN)
-        return lo, hi
-
     def _expand_start(self) -> None:
         """Tangents from the start to every visible circle, and the direct start-goal segment."""
         qx, qy = self.x[0], self.y[0]
@@ -213,7 +243,7 @@ class TangentGraph:
         half = np.arcsin(np.clip(self.R / np.maximum(d, 1e-300), 0.0, 1.0))
 
         def intervals(hiders, D):
-            wl, wh = self._wall_exit_intervals(qx, qy, D, 0.0)
+            wl, wh = _wall_exit(qx, qy, D, 0.0, self.bounds)
             lo = np.concatenate((beta[hiders] - half[hiders] + HIDE_MARGIN, wl))
             hi = np.concatenate((beta[hiders] + half[hiders] - HIDE_MARGIN, wh))
             return [(lo, hi)]
@@ -324,116 +354,9 @@ class TangentGraph:
             self.adjacency[self.START].append((v, length, None))
             self.segments.append((self.START, v))
 
-    def _row(self, i: int):
-        """For circle i against every disk k: direction beta to c_k, the outer and inner
-        tangent angles, the far / near sides of the hidden intervals, N_k and F_k (N_i = F_i
-        = inf). Small worlds compute all rows at once, the first time."""
-        if self.n <= SMALL_WORLD:
-            if self._rows is None:
-                self._rows = self._rows_of(np.arange(self.n))
-            return tuple(a[i] for a in self._rows)
-        return tuple(a[0] for a in self._rows_of(np.array([i])))
-
-    def _rows_of(self, rows: np.ndarray):
-        Ri = self.R[rows, None]
-        dx = self.cx[None, :] - self.cx[rows, None]
-        dy = self.cy[None, :] - self.cy[rows, None]
-        d = np.hypot(dx, dy)
-        safe = np.maximum(d, 1e-300)
-        beta = np.arctan2(dy, dx)
-        a_out = np.arccos(np.clip((Ri - self.R) / safe, -1.0, 1.0))
-        a_in = np.arccos(np.clip((Ri + self.R) / safe, -1.0, 1.0))
-        overlap = d < Ri + self.R
-        h = np.arccos(np.clip((Ri * Ri + d * d - self.R**2) / (2.0 * Ri * safe), -1.0, 1.0))
-        far_side = np.where(overlap, np.maximum(a_out, h), a_out)
-        near_side = np.where(overlap, -h, a_in)
-        N, F = d - self.R, d + self.R
-        N[np.arange(len(rows)), rows] = np.inf
-        F[np.arange(len(rows)), rows] = np.inf
-        return beta, a_out, a_in, far_side, near_side, N, F
-
     def _open_circle(self, i: int) -> None:
         """Tangents of circle i to the unopened circles and the goal, then its arcs."""
-        self.opened[i] = True
-        self._open_flags[i] = True
-        self.circles_opened += 1
-        ci_x, ci_y, Ri = float(self.cx[i]), float(self.cy[i]), float(self.R[i])
-        own_lo, own_hi = self.blocked_intervals(i)
-        if own_lo.size and (own_hi - own_lo).max() >= TWO_PI:
-            return  # no free point on this circle
-        beta, a_out, a_in, far_side, near_side, N, F = self._row(i)
-        others = self.n - 1
-        if self.n <= SMALL_WORLD:
-            Ds, unions, D = [], [], math.inf  # every candidate goes to the segment test
-        else:
-            order = np.argsort(F, kind="stable")
-            lo_plus, hi_plus = beta - far_side + HIDE_MARGIN, beta - near_side - HIDE_MARGIN
-            lo_minus, hi_minus = beta + near_side + HIDE_MARGIN, beta + far_side - HIDE_MARGIN
-
-            def intervals(hiders, D):
-                phi = math.atan2(math.sqrt(max(D * D - Ri * Ri, 0.0)), Ri)
-                out = []
-                for sign, lo, hi in ((1.0, lo_plus, hi_plus), (-1.0, lo_minus, hi_minus)):
-                    wl, wh = self._wall_exit_intervals(ci_x, ci_y, D, sign * phi)
-                    out.append((np.concatenate((lo[hiders], wl, own_lo)), np.concatenate((hi[hiders], wh, own_hi))))
-                return out
-
-            Ds, unions = staged_unions(order, F, others, intervals)
-            D = Ds[-1] if Ds and unions[-1].covers else math.inf
-        candidates = np.flatnonzero((N <= D) & ~self.opened)
-        candidates = candidates[candidates != i]
-        # Outer tangents of every candidate, inner ones of those apart from circle i (exact).
-        s, e = self.disks["nb_start"][i], self.disks["nb_start"][i + 1]
-        apart = np.ones(self.n, dtype=bool)
-        apart[self.disks["nb_item"][s:e]] = False
-        inner = candidates[apart[candidates]]
-        j = np.concatenate((candidates, candidates, inner, inner, [-1, -1]))
-        gx, gy = self.goal
-        gd = math.hypot(gx - ci_x, gy - ci_y)
-        gb = math.atan2(gy - ci_y, gx - ci_x)
-        ga = math.acos(min(1.0, Ri / gd)) if gd > 0 else 0.0
-        nc, ni = len(candidates), len(inner)
-        # alpha (tangent point angle on i) and family sign (+1: alpha = beta - A)
-        alpha = np.concatenate((beta[candidates] - a_out[candidates], beta[candidates] + a_out[candidates], beta[inner] - a_in[inner], beta[inner] + a_in[inner], [gb - ga, gb + ga]))
-        family = np.concatenate((np.ones(nc), -np.ones(nc), np.ones(ni), -np.ones(ni), [1.0, -1.0]))
-        outer_kind = np.concatenate((np.ones(2 * nc, dtype=bool), np.zeros(2 * ni + 2, dtype=bool)))
-        target_near = np.concatenate((N[candidates], N[candidates], N[inner], N[inner], [gd, gd]))
-        # hidden by the disks wholly nearer than the target (family 0: +, 1: -)
-        keep = ~in_intervals(alpha, own_lo, own_hi)
-        if Ds:
-            keep &= ~staged_hidden(alpha, target_near, (family < 0).astype(np.int64), Ds, unions)
-        j, alpha, outer_kind = j[keep], alpha[keep], outer_kind[keep]
-        ux, uy = np.cos(alpha), np.sin(alpha)
-        ax = ci_x + Ri * ux
-        ay = ci_y + Ri * uy
-        jj = np.maximum(j, 0)
-        Rj = np.where(j >= 0, self.R[jj], 0.0)
-        side = np.where(outer_kind, 1.0, -1.0)
-        bx = np.where(j >= 0, self.cx[jj] + side * Rj * ux, gx)
-        by = np.where(j >= 0, self.cy[jj] + side * Rj * uy, gy)
-        ok = self._free_segments(ax, ay, bx, by, np.full(len(j), i), j)
-        ok &= self._off_contact(np.full(len(j), i), ax, ay, alpha)
-        angle_j = np.arctan2(by - self.cy[jj], bx - self.cx[jj])
-        ok &= np.where(j >= 0, self._off_contact(jj, bx, by, angle_j), True)
-        mine = self.circle_nodes.setdefault(i, [])
-        idx = np.flatnonzero(ok)
-        if idx.size:
-            ax_l, ay_l, bx_l, by_l = ax[idx].tolist(), ay[idx].tolist(), bx[idx].tolist(), by[idx].tolist()
-            al_l, aj_l, j_l = alpha[idx].tolist(), angle_j[idx].tolist(), j[idx].tolist()
-            first = self._add_nodes(ax_l, ay_l, [i] * len(idx), al_l)
-            for k in range(len(idx)):
-                u = first + k
-                mine.append(u)
-                jk = j_l[k]
-                if jk < 0:
-                    v = self.GOAL
-                else:
-                    v = self._add_nodes([bx_l[k]], [by_l[k]], [jk], [aj_l[k]])
-                    self.circle_nodes.setdefault(jk, []).append(v)
-                    self.adjacency[v].append((u, math.hypot(bx_l[k] - ax_l[k], by_l[k] - ay_l[k]), None))
-                self.adjacency[u].append((v, math.hypot(bx_l[k] - ax_l[k], by_l[k] - ay_l[k]), None))
-                self.segments.append((u, v))
-        self._make_arcs(i, own_lo, own_hi)
+        self._open_circles([i])
 
     def _make_arcs(self, i: int, own_lo: np.ndarray, own_hi: np.ndarray) -> None:
         """Arcs between angularly consecutive nodes of circle i that meet no blocked interval."""
