@@ -411,3 +411,70 @@ def test_the_contact_graphs_contacts_give_the_same_disks(seed):
     found, reused = prepare_disks(w), prepare_disks(w, contacts=(cg.touching, cg.wall_contacts))
     for key in ("cx", "cy", "R", "ro", "source", "nb_start", "nb_item", "walls", "wall_contacts"):
         assert np.array_equal(found[key], reused[key]), key
+
+
+def _corner_forest(seed, n):
+    """n disks (radii 0.5-1.5) covering about a quarter of a square box, the robot (0.3)
+    from one corner to the opposite one: paths that turn about many disks."""
+    rng = np.random.default_rng(seed)
+    side = math.sqrt(n * math.pi * (1.0 / 12.0 + 1.0) / 0.25)
+    start, goal = (1.0, 1.0), (side - 1.0, side - 1.0)
+    obstacles = []
+    while len(obstacles) < n:
+        x, y, ro = float(rng.uniform(0, side)), float(rng.uniform(0, side)), float(rng.uniform(0.5, 1.5))
+        if min(math.dist((x, y), start), math.dist((x, y), goal)) > ro + 0.4:
+            obstacles.append((x, y, ro))
+    return 0.3, side, side, obstacles, start, goal
+
+
+def _configurations():
+    """The planner's crossovers, each forced to one side: small-world tables or the lazy
+    openings, dense or grid stages, one circle per opening or batches, plain-float or array
+    helpers in the polyline and its exact check."""
+    from diskplan.complete import openings, polyline_check, polyline_parts
+
+    yield "default", []
+    yield "lazy, dense stages, batches", [(tangent_graph, "SMALL_WORLD", 0), (openings, "DENSE_STAGES", 10**9)]
+    yield "lazy, grid stages, one circle at a time", [(tangent_graph, "SMALL_WORLD", 0), (openings, "DENSE_STAGES", 0), (tangent_graph, "BATCH", 1)]
+    yield "tables, array helpers", [(tangent_graph, "SMALL_WORLD", 10**9), (polyline_check, "SCALAR_PAIRS", 0), (polyline_parts, "SCALAR_PIECES", 0), (polyline_parts, "DENSE_PIECES", 0)]
+    yield "plain-float helpers", [(polyline_check, "SCALAR_PAIRS", 10**9), (polyline_parts, "SCALAR_PIECES", 10**9)]
+
+
+@pytest.mark.parametrize("seed", range(10))
+def test_every_side_of_every_crossover_gives_the_same_answer(seed, monkeypatch):
+    """Issue 15: the fast paths chosen by size (plain floats for few disks, the all-pairs
+    tables up to SMALL_WORLD disks, the lazy batched openings beyond, dense or grid stages)
+    give identical optima and routes, and exactly free paths (checked in rationals), on
+    random worlds and dyadic ones with exact tangencies, forced to each side in turn."""
+    from complete_worlds import dyadic_world
+
+    if seed % 3 == 2:
+        world = dyadic_world(seed, 8 + 3 * seed, robot_zero=seed % 4 == 1, wall_points=True)
+        if world is None:
+            return
+        r, X, Y, obstacles, start, goal = world.args()
+    else:
+        r, X, Y, obstacles, start, goal = _corner_forest(seed, (12, 40, 90, 160)[seed % 4])
+    answers = []
+    for name, patches in _configurations():
+        with monkeypatch.context() as m:
+            for module, attribute, value in patches:
+                m.setattr(module, attribute, value)
+            G, p, result = _solve(r, X, Y, obstacles, start, goal)
+            certificate = None
+            if not result.solved:  # through the course class: the proof that no path exists
+                import diskplan
+
+                planner = diskplan.CircularMobileRobotPathPlanning(r, X, Y, obstacles, algorithm="shortest")
+                planner.plan(start, goal)
+                certificate = tuple(planner.last_result.certificate.chain)
+        if result.solved:
+            assert all(exact_segment_free(a, b, r, X, Y, obstacles) for a, b in zip(p, p[1:])), name
+        answers.append((name, result.solved, result.optimal_length, result.details.get("route"), certificate))
+    first = answers[0]
+    for name, solved, optimum, route, certificate in answers[1:]:
+        assert solved == first[1], (name, first)
+        assert certificate == first[4], name
+        if solved:
+            assert optimum == pytest.approx(first[2], rel=1e-12), (name, optimum, first[2])
+            assert route == first[3], (name, route, first[3])

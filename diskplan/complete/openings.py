@@ -298,6 +298,7 @@ class CircleOpenings:
         x0, y0, cell, nx, ny, _, _ = self._cgrid
         density = n / max(nx * ny * cell * cell, 1e-300)
         D = np.sqrt(FIRST_HIDERS / (math.pi * density)) + self.Rmax + R[rows]
+
         reach = np.full(B, math.inf)
         stages = []
         active = np.arange(B)

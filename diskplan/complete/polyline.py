@@ -119,7 +119,7 @@ def _piece_length(piece, graph) -> float:
 def _events(graph, pieces: list[tuple], neck_gap: float, graze_cut: float) -> tuple[list[tuple], list[tuple]]:
     """Necks and grazed disks along the optimum: (piece, t, kind, ...) rows sorted by position."""
     plain = [p for p, _ in pieces]
-    dists = piece_distances(graph, plain)
+    dists = piece_distances(graph, plain, max(2.0 * neck_gap, graze_cut))
     necks = []
     seen = set()
     for row in sorted(find_necks(graph, plain, neck_gap, dists), key=lambda row: (row[0], row[1])):

@@ -37,6 +37,7 @@ import numpy as np
 
 from diskplan.complete.junctions import orientation
 from diskplan.complete.polyline_check import exact_segment_clear
+from diskplan.geometry.index_arrays import expand_ranges
 
 __all__ = ["NECK_ULPS", "Fixed", "Visit", "common_tangent", "neighbours", "neighbours_many", "piece_distances", "arc_angle", "arc_distance", "window", "clearance_to", "tangent_angles", "find_necks", "disk_gate", "wall_gate", "grazed_disks", "escape_point", "ulp_of"]
 
@@ -47,6 +48,8 @@ NECK_ULPS = 1024.0
 MIN_CHORD_ANGLE = 1e-10
 #: up to this many (piece or circle, disk) pairs the distances are plain floats
 SCALAR_PIECES = 64
+#: beyond this many disks, only those near the optimum's pieces are measured
+DENSE_PIECES = 2000
 _EPS = float(np.finfo(float).eps)
 _WALL_DIRECTIONS = (math.pi, 0.0, -0.5 * math.pi, 0.5 * math.pi)
 
@@ -149,18 +152,18 @@ def neighbours_many(graph, circles: list[int], reach: float) -> list[list[tuple]
     if len(circles) * graph.n <= SCALAR_PIECES:
         return [neighbours_scalar(graph, i, reach) for i in circles]
     idx = np.array(circles)
+    cols = _disks_near_pieces(graph, [("arc", i, 0.0, 0.0) for i in circles], graph.Rmax + reach) if graph.n > DENSE_PIECES else np.arange(graph.n)
     cx, cy, R = graph.cx, graph.cy, graph.R
-    dx, dy = cx[None, :] - cx[idx, None], cy[None, :] - cy[idx, None]
+    dx, dy = cx[cols][None, :] - cx[idx, None], cy[cols][None, :] - cy[idx, None]
     d = np.hypot(dx, dy)
-    close = d - R[None, :] - R[idx, None] < reach
-    close[np.arange(len(idx)), idx] = False
-    close &= d > 0.0
+    close = (d - R[cols][None, :] - R[idx, None] < reach) & (cols[None, :] != idx[:, None]) & (d > 0.0)
     xmin, xmax, ymin, ymax = graph.bounds
     out = []
     for row, i in enumerate(circles):
         found = []
-        for k in np.flatnonzero(close[row]).tolist():
-            found.append(("disk", math.atan2(float(dy[row, k]), float(dx[row, k])), float(d[row, k]), float(R[k]), k))
+        for c in np.flatnonzero(close[row]).tolist():
+            k = int(cols[c])
+            found.append(("disk", math.atan2(float(dy[row, c]), float(dx[row, c])), float(d[row, c]), float(R[k]), k))
         ci_x, ci_y, Ri = float(cx[i]), float(cy[i]), float(R[i])
         for w, dist in enumerate((ci_x - xmin, xmax - ci_x, ci_y - ymin, ymax - ci_y)):
             if dist - Ri < reach:
@@ -316,13 +319,17 @@ def _arc_point_distance(cx: float, cy: float, R: float, a_in: float, sweep_signe
     return dist, t
 
 
-def piece_distances(graph, pieces: list[tuple]) -> np.ndarray:
-    """(len(pieces), n) distances from every prepared disk's centre to every piece of the
-    optimum (segments and arcs), in one pass per kind (in plain floats for a few disks)."""
-    if len(pieces) * graph.n <= SCALAR_PIECES:
-        return np.array([[_piece_distance(graph, piece, k) for k in range(graph.n)] for piece in pieces]).reshape(len(pieces), graph.n)
-    cx, cy = graph.cx, graph.cy
-    out = np.empty((len(pieces), graph.n))
+def piece_distances(graph, pieces: list[tuple], margin: float) -> tuple[np.ndarray, np.ndarray]:
+    """(cols, D): D[p, c] the distance from the centre of prepared disk cols[c] to piece p of
+    the optimum (segments and arcs), for the disks that can come within ``margin`` (beyond
+    their radius) of some piece (a superset: their centres lie in the pieces' boxes grown by
+    the largest radius and the margin); in plain floats for a few disks."""
+    n = graph.n
+    if len(pieces) * n <= SCALAR_PIECES:
+        return np.arange(n), np.array([[_piece_distance(graph, piece, k) for k in range(n)] for piece in pieces]).reshape(len(pieces), n)
+    cols = _disks_near_pieces(graph, pieces, graph.Rmax + margin) if n > DENSE_PIECES else np.arange(n)
+    cx, cy = graph.cx[cols], graph.cy[cols]
+    out = np.empty((len(pieces), len(cols)))
     segs = [p for p, piece in enumerate(pieces) if piece[0] == "seg"]
     if segs:
         arr = np.array([pieces[p][1:5] for p in segs])
@@ -336,7 +343,7 @@ def piece_distances(graph, pieces: list[tuple]) -> np.ndarray:
         i = np.array([pieces[p][1] for p in arcs])
         a_in = np.array([pieces[p][2] for p in arcs])[:, None]
         sw = np.array([pieces[p][3] for p in arcs])[:, None]
-        ci_x, ci_y, Ri = cx[i][:, None], cy[i][:, None], graph.R[i][:, None]
+        ci_x, ci_y, Ri = graph.cx[i][:, None], graph.cy[i][:, None], graph.R[i][:, None]
         side = np.where(sw >= 0.0, 1.0, -1.0)
         dx, dy = cx[None, :] - ci_x, cy[None, :] - ci_y
         u = np.mod(side * (np.arctan2(dy, dx) - a_in), 2.0 * math.pi)
@@ -344,7 +351,33 @@ def piece_distances(graph, pieces: list[tuple]) -> np.ndarray:
         a_out = a_in + sw
         end_b = np.hypot(cx[None, :] - (ci_x + Ri * np.cos(a_out)), cy[None, :] - (ci_y + Ri * np.sin(a_out)))
         out[arcs] = np.where(u <= np.abs(sw), np.abs(np.hypot(dx, dy) - Ri), np.minimum(end_a, end_b))
-    return out
+    return cols, out
+
+
+def _disks_near_pieces(graph, pieces: list[tuple], grow: float) -> np.ndarray:
+    """The prepared disks whose centres lie in the bounding box of some piece (an arc: its
+    whole circle) grown by ``grow`` (sorted, distinct)."""
+    order = getattr(graph, "_x_order", None)
+    if order is None:
+        order = graph._x_order = np.argsort(graph.cx, kind="stable")
+        graph._x_sorted = graph.cx[order]
+    boxes = []
+    for piece in pieces:
+        if piece[0] == "seg":
+            _, ax, ay, bx, by, _, _ = piece
+            boxes.append((min(ax, bx), max(ax, bx), min(ay, by), max(ay, by)))
+        else:
+            i = piece[1]
+            x, y, Ri = float(graph.cx[i]), float(graph.cy[i]), float(graph.R[i])
+            boxes.append((x - Ri, x + Ri, y - Ri, y + Ri))
+    box = np.array(boxes).reshape(-1, 4)
+    lo = np.searchsorted(graph._x_sorted, box[:, 0] - grow, side="left")
+    hi = np.searchsorted(graph._x_sorted, box[:, 1] + grow, side="right")
+    owner, pos = expand_ranges(lo, hi - lo)
+    disk = order[pos]
+    y = graph.cy[disk]
+    keep = (y >= box[owner, 2] - grow) & (y <= box[owner, 3] + grow)
+    return np.unique(disk[keep])
 
 
 def _piece_distance(graph, piece: tuple, k: int) -> float:
@@ -368,7 +401,7 @@ def _piece_distance(graph, piece: tuple, k: int) -> float:
 
 
 # --------------------------------------------------------------------------------- necks
-def find_necks(graph, pieces: list[tuple], neck_gap: float, dists: np.ndarray) -> list[tuple]:
+def find_necks(graph, pieces: list[tuple], neck_gap: float, near: tuple[np.ndarray, np.ndarray]) -> list[tuple]:
     """Where the optimum passes a gap narrower than ``neck_gap``.
 
     ``pieces``: the optimum as ("seg", ax, ay, bx, by, own_a, own_b) and ("arc", i, a_in,
@@ -376,26 +409,28 @@ def find_necks(graph, pieces: list[tuple], neck_gap: float, dists: np.ndarray) -
     it comes within 2 neck_gap of the middle X of their gap: a shortest path that close to X
     runs between them (the line tangent to either disk there is the neck's axis). Likewise
     for a disk and a wall it does not reach. Returns rows (piece index, parameter in [0, 1],
-    kind "disks" or "wall", k, m or the wall, travel direction there). ``dists``: from
-    :func:`piece_distances`.
+    kind "disks" or "wall", k, m or the wall, travel direction there). ``near``: the
+    (cols, distances) of :func:`piece_distances`.
     """
     if graph.n == 0:
         return []
     cx, cy, R = graph.cx, graph.cy, graph.R
     partners = graph.junctions.partners
     xmin, xmax, ymin, ymax = graph.bounds
-    wall_gap = np.stack((cx - R - xmin, xmax - cx - R, cy - R - ymin, ymax - cy - R), 1)
-    near_wall = (wall_gap <= neck_gap) & ~graph.disks["walls"]
-    close_all = dists - R[None, :] <= 2.0 * neck_gap
+    cols, dists = near
+    cc = cols
+    wall_gap = np.stack((cx[cc] - R[cc] - xmin, xmax - cx[cc] - R[cc], cy[cc] - R[cc] - ymin, ymax - cy[cc] - R[cc]), 1)
+    near_wall = (wall_gap <= neck_gap) & ~graph.disks["walls"][cc]
+    close_all = dists - R[cc][None, :] <= 2.0 * neck_gap
     # a neck needs two close disks, or a close disk near a wall
     candidates = np.flatnonzero((close_all.sum(axis=1) >= 2) | (close_all & near_wall.any(axis=1)[None, :]).any(axis=1))
     found = []
     if candidates.size == 0:
         return found
-    wall_rows = {k: [w for w in range(4) if near_wall[k, w]] for k in np.flatnonzero(near_wall.any(axis=1)).tolist()}
+    wall_rows = {int(cc[c]): [(w, float(wall_gap[c, w])) for w in range(4) if near_wall[c, w]] for c in np.flatnonzero(near_wall.any(axis=1)).tolist()}
     for p in candidates.tolist():
         piece = pieces[p]
-        close = np.flatnonzero(close_all[p]).tolist()
+        close = cc[np.flatnonzero(close_all[p])].tolist()
         if piece[0] == "arc" and piece[1] not in close:
             close.append(piece[1])
         for pos, k in enumerate(close):
@@ -413,8 +448,8 @@ def find_necks(graph, pieces: list[tuple], neck_gap: float, dists: np.ndarray) -
                 hit = _near_point(piece, ck[0] + reach * ex / d, ck[1] + reach * ey / d, 2.0 * neck_gap + 8.0 * ulp_of(*ck, d), graph)
                 if hit is not None:
                     found.append((p, hit[0], "disks", k, m, hit[1]))
-            for w in wall_rows.get(k, ()):
-                g = 0.5 * float(wall_gap[k, w])
+            for w, wg in wall_rows.get(k, ()):
+                g = 0.5 * wg
                 X = ((ck[0] - Rk - g, ck[1]), (ck[0] + Rk + g, ck[1]), (ck[0], ck[1] - Rk - g), (ck[0], ck[1] + Rk + g))[w]
                 hit = _near_point(piece, X[0], X[1], 2.0 * neck_gap + 8.0 * ulp_of(*ck, Rk), graph)
                 if hit is not None:
@@ -538,7 +573,7 @@ def wall_gate(graph, k: int, w: int, travel: tuple[float, float], room: tuple[fl
 
 
 # ----------------------------------------------------------------------------- grazed
-def grazed_disks(graph, pieces: list[tuple], cut: float, skip: set[tuple[int, int]], dists: np.ndarray) -> list[tuple[int, float, int, int]]:
+def grazed_disks(graph, pieces: list[tuple], cut: float, skip: set[tuple[int, int]], near: tuple[np.ndarray, np.ndarray]) -> list[tuple[int, float, int, int]]:
     """Disks the optimum's segments pass within ``cut`` of (beyond their radius), other than the
     segments' own circles, those nearest at a point end and the pairs (piece, disk) in
     ``skip``: rows (piece, parameter t,
@@ -547,7 +582,8 @@ def grazed_disks(graph, pieces: list[tuple], cut: float, skip: set[tuple[int, in
     if graph.n == 0:
         return []
     found = []
-    close_all = dists - graph.R[None, :] <= cut
+    cols, dists = near
+    close_all = dists - graph.R[cols][None, :] <= cut
     partners = graph.junctions.partners
     own = np.array([len({piece[5], piece[6]} - {-1}) if piece[0] == "seg" else graph.n + 1 for piece in pieces], dtype=np.int64)
     for p in np.flatnonzero(close_all.sum(axis=1) > own).tolist():
@@ -557,7 +593,7 @@ def grazed_disks(graph, pieces: list[tuple], cut: float, skip: set[tuple[int, in
         _, ax, ay, bx, by, own_a, own_b = piece
         if math.hypot(bx - ax, by - ay) <= cut:
             continue  # a point on its circle within rounding: its cusp is an escape's
-        ks = np.flatnonzero(close_all[p])
+        ks = cols[np.flatnonzero(close_all[p])]
         dist, t = _segment_point_distance(ax, ay, bx, by, graph.cx[ks], graph.cy[ks])
         t = dict(zip(ks.tolist(), t.tolist()))
         for k in ks.tolist():

@@ -22,7 +22,8 @@ import math
 import time
 from typing import Any
 
-from diskplan.complete.polyline import realize
+from diskplan.complete.polyline import optimum_elements, realize
+from diskplan.complete.polyline_parts import Visit
 from diskplan.complete.polyline_check import ExactPolylineChecker
 from diskplan.complete.tangent_graph import TangentGraph
 from diskplan.world.world import World
@@ -36,7 +37,7 @@ __all__ = ["CHECK_EVERY", "shortest_path", "ShortestPathPlanner"]
 #: the termination condition is asked every this many expansions
 CHECK_EVERY = 64
 #: entries of the A* heap looked at for circles to open together with the one needed
-SOON = 63
+SOON = 255
 #: searches (the first and those after closing necks or banning edges) before giving up
 MAX_SEARCHES = 6
 
@@ -106,6 +107,9 @@ def shortest_path(
             return graph, [], result(False, stop, expansions, [], None)
         if infimum is None:
             infimum = optimum
+            src = graph.disks["source"]
+            # the optimum's route: the obstacle rows it turns about, with the sense (+1 ccw)
+            details["route"] = [(int(src[el.i]), el.side) for el in optimum_elements(graph, nodes, sweeps)[0] if isinstance(el, Visit)]
         real = realize(graph, nodes, sweeps, optimum, clearance, tolerance, checker, start, goal, termination, expansions)
         details.update(real.details, searches=search + 1, searched_length=optimum, exact_tests=checker.exact_tests)
         if real.path is not None:

@@ -25,7 +25,7 @@ __all__ = ["DENSE_LIMIT", "SmallWorldTables", "pairs", "small_world_tables"]
 
 
 #: largest (rows x columns) of one dense test; bigger tests are split into row chunks
-DENSE_LIMIT = 1 << 19
+DENSE_LIMIT = 1 << 14
 #: node numbers of the start and the goal (tangent points follow from 2)
 START, GOAL = 0, 1
 

@@ -59,6 +59,8 @@ __all__ = ["SLACK_ULPS", "SMALL_WORLD", "prepare_disks", "segment_slack", "Tange
 #: up to this many disks, opening a circle tests every candidate (no hiding) and the
 #: geometry of all pairs is computed once
 SMALL_WORLD = 64
+#: (segment, disk) pairs tested per set of array operations
+PAIR_CHUNK = 8192
 #: circles opened together in a large world (the one the search needs and those of the next
 #: nodes it is likely to expand)
 BATCH = 4
@@ -307,10 +309,16 @@ class TangentGraph(CircleOpenings):
         sg = self.sigma
         mine = (disk != own_a[seg]) & (disk != own_b[seg])
         seg, disk = seg[mine], disk[mine]
-        fx, fy = ax[seg] - self.cx[disk], ay[seg] - self.cy[disk]
-        D = segment_offset_distance_sq(fx, fy, bx[seg] - ax[seg], by[seg] - ay[seg])
-        hit = D <= self._hit_sq[disk]
-        near = ~hit & (D <= self._near_sq[disk])
+        dx, dy = bx - ax, by - ay
+        hit = np.empty(len(seg), dtype=bool)
+        near = np.empty(len(seg), dtype=bool)
+        # in chunks: temporaries past a few hundred kB cost page faults (fresh allocations)
+        for c in range(0, len(seg), PAIR_CHUNK):
+            cs, cd = seg[c:c + PAIR_CHUNK], disk[c:c + PAIR_CHUNK]
+            D = segment_offset_distance_sq(ax[cs] - self.cx[cd], ay[cs] - self.cy[cd], dx[cs], dy[cs])
+            h = D <= self._hit_sq[cd]
+            hit[c:c + PAIR_CHUNK] = h
+            near[c:c + PAIR_CHUNK] = ~h & (D <= self._near_sq[cd])
         if near.any():
             tiny = near & self._tiny[disk]
             for e in np.flatnonzero(tiny).tolist():
