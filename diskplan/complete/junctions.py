@@ -312,15 +312,17 @@ def junction_filter(ok: np.ndarray, seg: np.ndarray, disk: np.ndarray, near: np.
         near_wall = (np.minimum(ax, bx) - xmin <= sigma) | (xmax - np.maximum(ax, bx) <= sigma) | (np.minimum(ay, by) - ymin <= sigma) | (ymax - np.maximum(ay, by) <= sigma)
         if near_wall.any():
             own_spoke = ((own_a >= 0) & spoked[np.maximum(own_a, 0)]) | ((own_b >= 0) & spoked[np.maximum(own_b, 0)])
-            spoke_segs = np.flatnonzero(near_wall & own_spoke & ok)
+            mark = near_wall & own_spoke & ok
             if len(nd):
-                spoke_segs = np.union1d(spoke_segs, ns[spoked[nd] & near_wall[ns]])
+                mark[ns[spoked[nd] & near_wall[ns]]] = True
+            spoke_segs = np.flatnonzero(mark)
     if len(ns) == 0 and len(spoke_segs) == 0:
         return
     n = len(spoked)
     # members of every segment with a near disk: its near disks and its own circles
-    segs = np.unique(ns) if len(ns) else np.empty(0, dtype=np.int64)
-    segs = segs[ok[segs]]
+    mark = np.zeros(len(ok), dtype=bool)
+    mark[ns] = True
+    segs = np.flatnonzero(mark & ok)
     exact: set[int] = set(spoke_segs.tolist())
     if len(segs):
         oa, ob = own_a[segs], own_b[segs]

@@ -319,13 +319,29 @@ def realize(graph, nodes: list[int], sweeps: list, optimum: float, clearance: fl
     if total_sweep > 0.0:
         delta0 = min(delta0, 0.25 * budget / total_sweep)
     gate_floor = GATE_FLOORS * FLOOR_ULPS * eps * scale
+    builder = _Builder(graph, checker)
+    # First the plain construction: where the optimum passes no neck and grazes no disk (the
+    # usual case) it passes the check at once, and looking for those costs more than it.
+    plain = list(elements)
+    _escapes(graph, plain, delta0, eps, scale)
+    _offsets(graph, plain, delta0, budget, 1.0, eps, gate_floor)
+    points, owner, why = builder.build(plain)
+    if points is not None:
+        if len(graph.disks["wall_contacts"]):
+            points, owner = _bend_at_wall_contacts(points, owner, graph.disks["wall_contacts"], delta0, tolerance)
+        arr = np.array(points)
+        fragile: dict[int, list[int]] = {}
+        bad_vertices, hits = checker.failures(arr, fragile)
+        if bad_vertices.size == 0 and not hits and not _unexcused(fragile, plain, owner, close_to):
+            if float(np.hypot(*(arr[1:] - arr[:-1]).T).sum()) <= (1.0 + tolerance) * optimum:
+                return Realization([(float(q[0]), float(q[1])) for q in points], details=dict(delta=delta0, chords=len(points) - 1, refine_rounds=1, necks=0, grazed=0))
+    elements, pieces, edges = optimum_elements(graph, nodes, sweeps)
     necks, grazes = _events(graph, pieces, NECK_ULPS * eps * scale, 2.0 * delta0 + 4.0 * FLOOR_ULPS * eps * scale)
     elements, failed = _with_events(graph, elements, pieces, necks, grazes, min(delta0, gate_floor))
     if failed:
         return Realization(close=failed, details=dict(necks=len(necks), gates_failed=failed))
     details.update(necks=len(necks), grazed=len(grazes))
     _escapes(graph, elements, delta0, eps, scale)
-    builder = _Builder(graph, checker)
     theta_scale = 1.0
     refine_rounds = 0
     last_bad: set[int] = set()

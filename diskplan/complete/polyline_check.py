@@ -24,7 +24,7 @@ __all__ = ["exact_segment_clear", "ExactPolylineChecker"]
 #: relative rounding bound of the float squared distance (far above its ~10 roundings)
 _FILTER = 1e-13
 #: polylines with at most this many (segment, disk) pairs are checked in plain floats
-SCALAR_PAIRS = 256
+SCALAR_PAIRS = 128
 
 
 def exact_segment_clear(ax: float, ay: float, bx: float, by: float, cx: float, cy: float, ro: float, r: float) -> bool:

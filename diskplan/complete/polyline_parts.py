@@ -47,7 +47,7 @@ NECK_ULPS = 1024.0
 #: a chord narrower than this (radians) is not halved further near a neighbour
 MIN_CHORD_ANGLE = 1e-10
 #: up to this many (piece or circle, disk) pairs the distances are plain floats
-SCALAR_PIECES = 64
+SCALAR_PIECES = 48
 #: beyond this many disks, only those near the optimum's pieces are measured
 DENSE_PIECES = 2000
 _EPS = float(np.finfo(float).eps)
