@@ -8,13 +8,14 @@ the circles (B is convex, so it never bends at a wall). :class:`TangentGraph` ho
 - nodes: the start, the goal and tangent points on circles (``(x, y)`` floats, rounded to
   a few ulps of the coordinates: approximate constructions);
 - segments: tangents start/goal-circle and circle-circle (2 outer ones, and 2 inner ones
-  when the disks are apart), kept when free: farther than R_k from every other centre
-  (floats, with a relative margin of :data:`GRAZE`, so that a segment through the contact
-  point of two touching disks is refused) and with both ends in B;
+  when the disks are apart), kept when free: no closer to any other disk than its radius
+  minus a float slack (:data:`SLACK_ULPS`; grazing is a limit of free paths), ends in B,
+  and meeting no junction segment of touching or overlapping disks or of a disk and a wall
+  (:mod:`junctions`, exact: the slack never opens a closed contact);
 - arcs between angularly consecutive nodes of a circle that meet no blocked interval of it
-  (where another disk covers the circle or the circle leaves B; intervals where the disks
-  touch exactly - decided with :func:`geometry.within_reach` / :func:`geometry.exact_sum_sign`
-  - are widened to :data:`PINCH_ANGLE` so that no arc passes a contact point).
+  (where another disk covers the circle or the circle leaves B; where the disks touch
+  exactly - decided with :func:`geometry.within_reach` / :func:`geometry.exact_sum_sign` -
+  the contact point blocks, and a node next to it lies on the side an exact test says).
 
 Laziness: a circle is *opened* (its tangents to the not yet opened circles and to the
 goal are made, then its arcs) only when the search first expands a node on it; every
@@ -42,164 +43,48 @@ from typing import Any
 import numpy as np
 
 from diskplan.collision.disk_set import DiskObstacleSet
-from diskplan.complete.angle_intervals import HIDE_MARGIN, PINCH_ANGLE, TWO_PI, in_intervals, mod2pi, staged_hidden, staged_unions
+from diskplan.complete.angle_intervals import HIDE_MARGIN, TWO_PI, mod2pi, staged_hidden, staged_unions
+from diskplan.complete.junctions import Junctions, blocked_table, junction_filter
+from diskplan.complete.openings import CircleOpenings
+from diskplan.complete.polyline_check import exact_segment_clear
+from diskplan.complete.prepared_disks import SLACK_ULPS, prepare_disks, segment_slack
 from diskplan.complete.small_world_tangents import DENSE_LIMIT, small_world_tables
 from diskplan.geometry.index_arrays import expand_ranges
 from diskplan.geometry.kernels import segment_offset_distance_sq
-from diskplan.geometry.predicates import exact_sum_sign, within_reach
 from diskplan.world.world import World
 
-__all__ = ["GRAZE", "prepare_disks", "TangentGraph"]
+__all__ = ["SLACK_ULPS", "SMALL_WORLD", "prepare_disks", "segment_slack", "TangentGraph"]
 
 
-#: a segment counts as free when |c_k - segment|^2 > R_k^2 (1 + GRAZE) for every other disk
-GRAZE = 1e-12
 #: up to this many disks, opening a circle tests every candidate (no hiding) and the
 #: geometry of all pairs is computed once
 SMALL_WORLD = 64
+#: (segment, disk) pairs tested per set of array operations
+PAIR_CHUNK = 8192
+#: circles opened together in a large world (the one the search needs and those of the next
+#: nodes it is likely to expand)
+BATCH = 4
 #: large worlds test segments through the grid when (segments x disks) exceeds this (the dense
 #: pass measured slower on forest_300 even at 2^15 pairs)
 DENSE_PAIRS = 0
 
 
-def prepare_disks(world: World, gap_margin: float = 0.0) -> dict[str, Any]:
-    """The C-space disks of ``world`` that matter, and which of them touch or overlap.
-
-    The robot's radius r below is the world's planning radius R (``world.radius``).
-
-    ``gap_margin`` >= 0 (a length): pairs and walls whose gap is at most this count as
-    touching (0: exact touching). A positive margin closes gaps too narrow for a polyline
-    to pass with the float margin it keeps (see :mod:`shortest_path`).
-
-    Drops disks that cannot reach B, disks centred beyond a wall that touch it (or miss B)
-    exactly (they meet B in one boundary point at most, so they do not change the infimum;
-    the float test above keeps some of them), coincident copies and
-    disks contained in others (they do not change the union). Returns a dict with arrays
-    ``cx, cy, R, ro`` (kept disks), ``source`` (their rows in ``obstacles``), the CSR overlap
-    lists ``nb_start, nb_item`` (pairs with |c_i - c_j| <= R_i + R_j, decided exactly) and
-    ``walls`` ((n, 4) bool: the disk reaches the left, right, bottom, top wall, exactly),
-    plus ``dropped`` (a count of the contained ones) and ``wall_contacts`` ((m, 4) floats
-    (px, py, nx, ny): the point P of the wall nearest a wall-dropped disk, on the wall line
-    of B's float bounds, and the wall's inward unit normal).
-    """
-    obstacles, r, xmax, ymax = world.obstacles, world.radius, world.Xmax, world.Ymax
-    (xmin, xmax_b), (ymin, ymax_b) = world.bounds
-    cx, cy, ro = obstacles[:, 0], obstacles[:, 1], obstacles[:, 2]
-    R = world.grown_radii
-    gx = np.maximum(np.maximum(xmin - cx, cx - xmax_b), 0.0)
-    gy = np.maximum(np.maximum(ymin - cy, cy - ymax_b), 0.0)
-    keep = gx * gx + gy * gy <= R * R * (1.0 + 1e-12)
-    # Only disks whose float gap to B is within rounding of R can touch B from outside (gap
-    # = R exactly); the slack is far above the few ulps of scale the gap's roundings lose.
-    slack = 1e-12 * (np.abs(cx) + np.abs(cy) + abs(xmax) + abs(ymax))
-    touching, wall_contacts = _outside_wall_contacts(cx, cy, ro, r, xmax, ymax, np.flatnonzero(keep & (gx + gy >= R - slack)))
-    keep[touching] = False
-    source = np.flatnonzero(keep)
-    cx, cy, ro, R = cx[keep], cy[keep], ro[keep], R[keep]
-    a, b = _overlap_pairs(cx, cy, ro, R, r, gap_margin)
-    dropped = 0
-    if len(a):
-        # b inside a: |c_a - c_b| <= R_a - R_b = r_a - r_b, exactly (and the mirror case).
-        # Only pairs that may nest (floats, with slack) go to the exact test.
-        dx, dy = cx[a] - cx[b], cy[a] - cy[b]
-        nest = np.flatnonzero(np.hypot(dx, dy) <= np.abs(R[a] - R[b]) + 1e-9 * (R[a] + R[b]))
-        b_in_a = np.zeros(len(a), dtype=bool)
-        a_in_b = np.zeros(len(a), dtype=bool)
-        if nest.size:
-            an, bn = a[nest], b[nest]
-            pa, pb = np.stack((cx[an], cy[an]), 1), np.stack((cx[bn], cy[bn]), 1)
-            b_in_a[nest] = within_reach(pa, pb, np.stack((ro[an], -ro[bn]), 1))
-            a_in_b[nest] = within_reach(pa, pb, np.stack((ro[bn], -ro[an]), 1))
-        same = b_in_a & a_in_b  # equal disks: keep the first
-        gone = np.zeros(len(R), dtype=bool)
-        gone[b[b_in_a & ~(same & (a > b))]] = True
-        gone[a[a_in_b & ~(same & (b > a))]] = True
-        if gone.any():
-            dropped = int(gone.sum())
-            alive = ~gone
-            remap = np.cumsum(alive) - 1
-            pair_ok = alive[a] & alive[b]
-            a, b = remap[a[pair_ok]], remap[b[pair_ok]]
-            cx, cy, ro, R, source = cx[alive], cy[alive], ro[alive], R[alive], source[alive]
-    n = len(R)
-    both_a = np.concatenate((a, b))
-    both_b = np.concatenate((b, a))
-    order = np.argsort(both_a, kind="stable")
-    nb_item = both_b[order]
-    nb_start = np.searchsorted(both_a[order], np.arange(n + 1))
-    rr, gm = np.full(n, r), np.full(n, float(gap_margin))
-    walls = np.stack(
-        (
-            exact_sum_sign(np.stack((cx, -ro, -rr, -rr, -gm), 1).reshape(-1, 5)) <= 0,
-            exact_sum_sign(np.stack((cx, ro, rr, rr, gm, np.full(n, -xmax)), 1).reshape(-1, 6)) >= 0,
-            exact_sum_sign(np.stack((cy, -ro, -rr, -rr, -gm), 1).reshape(-1, 5)) <= 0,
-            exact_sum_sign(np.stack((cy, ro, rr, rr, gm, np.full(n, -ymax)), 1).reshape(-1, 6)) >= 0,
-        ),
-        axis=1,
-    ).reshape(n, 4)
-    return dict(cx=cx, cy=cy, R=R, ro=ro, source=source, nb_start=nb_start, nb_item=nb_item, walls=walls, dropped=dropped, wall_contacts=wall_contacts)
+def _wall_exit(px: float, py: float, D: float, shift: float, bounds: tuple[float, float, float, float]) -> tuple[list[float], list[float]]:
+    """Angles psi - shift for which the point p + D (cos psi, sin psi) lies outside B (shrunk
+    by HIDE_MARGIN at both ends)."""
+    xmin, xmax, ymin, ymax = bounds
+    lo, hi = [], []
+    for dist, direction in ((px - xmin, math.pi), (xmax - px, 0.0), (py - ymin, -math.pi / 2), (ymax - py, math.pi / 2)):
+        a = dist / D
+        if a >= 1.0:
+            continue
+        w = math.pi if a <= -1.0 else math.acos(a)
+        lo.append(direction - shift - w + HIDE_MARGIN)
+        hi.append(direction - shift + w - HIDE_MARGIN)
+    return lo, hi
 
 
-def _outside_wall_contacts(cx, cy, ro, r, xmax, ymax, rows: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Of the disks ``rows``, those centred beyond a wall line of B = [r, xmax - r] x
-    [r, ymax - r], level with the wall (r <= c_y <= ymax - r for the left one), that reach
-    no farther than the wall line (decided exactly: for the left wall c_x + R <= r, i.e.
-    x_o + r_o <= 0; equality: it touches the wall at P = (r, c_y)).
-
-    Such a disk meets B at P at most: paths just inside the wall pass it, so the infimum
-    does not see it, but a segment along the wall through P touches it (or, an ulp away,
-    fails the float tests). Returns (indices into cx, (m, 4) rows (px, py, nx, ny): P and
-    the wall's inward unit normal); P's coordinate across the wall is the wall's float
-    bound (xmax - r may round, as in B's bounds).
-    """
-    if rows.size == 0:
-        return rows, np.empty((0, 4))
-    x, y, o = cx[rows], cy[rows], ro[rows]
-    m = len(rows)
-    rr, X, Y = np.full(m, r), np.full(m, xmax), np.full(m, ymax)
-    # within the wall's extent: r <= c <= max - r (the lower bound r is exact in floats)
-    in_y = (y >= r) & (exact_sum_sign(np.stack((y, rr, -Y), 1)) <= 0)
-    in_x = (x >= r) & (exact_sum_sign(np.stack((x, rr, -X), 1)) <= 0)
-    found, contacts = [], []
-    for touch, extent, px, py, nx, ny in (
-        (exact_sum_sign(np.stack((x, o, rr, -rr), 1)) <= 0, in_y, np.full(m, r), y, 1.0, 0.0),  # c_x + R <= r
-        (exact_sum_sign(np.stack((x, -o, -rr, rr, -X), 1)) >= 0, in_y, np.full(m, xmax - r), y, -1.0, 0.0),  # c_x - R >= X - r
-        (exact_sum_sign(np.stack((y, o, rr, -rr), 1)) <= 0, in_x, x, np.full(m, r), 0.0, 1.0),
-        (exact_sum_sign(np.stack((y, -o, -rr, rr, -Y), 1)) >= 0, in_x, x, np.full(m, ymax - r), 0.0, -1.0),
-    ):
-        k = np.flatnonzero(touch & extent)
-        found.append(rows[k])
-        contacts.append(np.stack((px[k], py[k], np.full(k.size, nx), np.full(k.size, ny)), 1))
-    return np.concatenate(found), np.concatenate(contacts).reshape(-1, 4)
-
-
-def _overlap_pairs(cx, cy, ro, R, r, gap_margin: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
-    """Pairs (a, b), a != b, with |c_a - c_b| <= R_a + R_b + gap_margin exactly (each pair once)."""
-    n = len(R)
-    if n < 2:
-        empty = np.empty(0, dtype=np.int64)
-        return empty, empty
-    order = np.argsort(cx, kind="stable")
-    xs = cx[order]
-    window = xs + R[order] + R.max() + gap_margin
-    window = window + 1e-9 * (np.abs(window) + 1.0)
-    hi = np.searchsorted(xs, window, side="right")
-    lo = np.arange(1, n + 1)
-    owner, index = expand_ranges(lo, np.maximum(hi - lo, 0))
-    a, b = order[owner], order[index]
-    dx, dy = cx[a] - cx[b], cy[a] - cy[b]
-    reach = R[a] + R[b] + gap_margin
-    near = dx * dx + dy * dy <= reach * reach * (1.0 + 1e-9)
-    a, b = a[near], b[near]
-    if len(a) == 0:
-        return a, b
-    rr = np.full(len(a), r)
-    terms = (ro[a], ro[b], rr, rr, np.full(len(a), float(gap_margin))) if gap_margin else (ro[a], ro[b], rr, rr)
-    touching = within_reach(np.stack((cx[a], cy[a]), 1), np.stack((cx[b], cy[b]), 1), np.stack(terms, 1))
-    return a[touching], b[touching]
-
-
-class TangentGraph:
+class TangentGraph(CircleOpenings):
     """The lazily built tangent graph of one world and one query (see the module docs).
 
     Args:
@@ -208,6 +93,9 @@ class TangentGraph:
         start, goal: free positions in B (may lie on a wall).
         gap_margin: gaps (between disks, or a disk and a wall) of at most this length count
             as closed (:func:`prepare_disks`); 0: only exact touching.
+        closed: necks to close as well (:func:`prepare_disks`).
+        contacts: the world's touching pairs and wall contacts when known already
+            (:func:`prepare_disks`; from the contact graph).
 
     Node 0 is the start, node 1 the goal. ``adjacency[u]`` lists ``(v, length, sweep)``:
     ``sweep`` is None for a segment, else the signed angle (counter-clockwise positive) of
@@ -216,13 +104,14 @@ class TangentGraph:
 
     START, GOAL = 0, 1
 
-    def __init__(self, world: World, start: tuple[float, float], goal: tuple[float, float], gap_margin: float = 0.0):
+    def __init__(self, world: World, start: tuple[float, float], goal: tuple[float, float], gap_margin: float = 0.0, closed: tuple | list = (), contacts: tuple | None = None):
         self.world = world
         self.r = world.radius
         self.gap_margin = float(gap_margin)
+        self.closed = list(closed)
         (xmin, xmax), (ymin, ymax) = world.bounds
         self.bounds = (xmin, xmax, ymin, ymax)
-        disks = prepare_disks(world, self.gap_margin)
+        disks = prepare_disks(world, self.gap_margin, self.closed, contacts)
         self.disks = disks
         self.cx, self.cy, self.R = disks["cx"], disks["cy"], disks["R"]
         self.n = len(self.R)
@@ -245,9 +134,16 @@ class TangentGraph:
         self.start_expanded = False
         self.circles_opened = 0
         self.segment_tests = 0
-        self._pinch = self._pinch_angles()
-        self._rows = None
-        self._graze_sq = self.R**2 * (1.0 + GRAZE)
+        self.junctions = Junctions(disks, self.r, self.bounds, world.Xmax, world.Ymax)
+        self.sigma, self._hit_sq, self._near_sq, self._tiny = segment_slack(self.cx, self.cy, self.R, self.bounds)
+        for k, slack in self.junctions.forced_near.items():
+            # a closed neck: every segment through it counts as near both sides
+            self._near_sq[k] = (self.R[k] + self.sigma + slack) ** 2
+        self._blocked = blocked_table(disks, self.junctions)
+        starts, items = disks["nb_start"], disks["nb_item"]
+        owner = np.repeat(np.arange(self.n), np.diff(starts))
+        self._partner_keys = np.sort(owner * self.n + items)
+        self._cgrid = None  # the grid of centres (large worlds, made on first use)
         # the grid of DiskObstacleSet finds the disks near each segment in large worlds
         self._grid_set = DiskObstacleSet(np.stack((self.cx, self.cy), 1), self.R, ((self.bounds[0], self.bounds[1]), (self.bounds[2], self.bounds[3]))) if self.n > SMALL_WORLD else None
 
@@ -266,6 +162,11 @@ class TangentGraph:
     def __len__(self) -> int:
         return len(self.x)
 
+    @staticmethod
+    def small_world() -> int:
+        """:data:`SMALL_WORLD` (read when called, so that tests may change it)."""
+        return SMALL_WORLD
+
     # The graph interface of graph.Graph, for code that handles every planner's G alike.
     def num_vertices(self) -> int:
         """Nodes built: start, goal and tangent points."""
@@ -280,56 +181,22 @@ class TangentGraph:
         """Node positions, shape (num_vertices(), 2) (a copy)."""
         return np.column_stack((self.x, self.y)) if self.x else np.empty((0, 2))
 
-    def _pinch_angles(self) -> dict[int, list[float]]:
-        """Directions (from its centre) where a circle touches another disk or a wall
-        (tangency within rounding): tangent points there are no nodes."""
-        out: dict[int, list[float]] = {}
-        starts, items = self.disks["nb_start"], self.disks["nb_item"]
-        owner = np.repeat(np.arange(self.n), np.diff(starts))
-        if len(items):
-            dx, dy = self.cx[items] - self.cx[owner], self.cy[items] - self.cy[owner]
-            d = np.hypot(dx, dy)
-            gap = d - self.R[owner] - self.R[items]
-            for k in np.flatnonzero(gap >= -1e-9 * (self.R[owner] + self.R[items])).tolist():
-                out.setdefault(int(owner[k]), []).append(math.atan2(dy[k], dx[k]))
-        xmin, xmax, ymin, ymax = self.bounds
-        for wall, (dist, direction) in enumerate(((self.cx - xmin, math.pi), (xmax - self.cx, 0.0), (self.cy - ymin, -math.pi / 2), (ymax - self.cy, math.pi / 2))):
-            close = self.disks["walls"][:, wall] & (dist >= self.R * (1.0 - 1e-9))
-            for i in np.flatnonzero(close).tolist():
-                out.setdefault(i, []).append(direction)
-        return out
-
     def blocked_intervals(self, i: int) -> tuple[np.ndarray, np.ndarray]:
-        """Closed angle intervals (lo, hi) of circle i covered by another disk or outside B.
-
-        Each is at least 2 * PINCH_ANGLE wide. A circle inside another disk or wholly
-        outside B gets one interval covering everything.
-        """
-        ci_x, ci_y, Ri = float(self.cx[i]), float(self.cy[i]), float(self.R[i])
-        s, e = self.disks["nb_start"][i], self.disks["nb_start"][i + 1]
-        k = self.disks["nb_item"][s:e]
-        centre, half = [], []
-        if len(k):
-            dx, dy = self.cx[k] - ci_x, self.cy[k] - ci_y
-            d = np.hypot(dx, dy)
-            cos_h = (Ri * Ri + d * d - self.R[k] ** 2) / (2.0 * Ri * np.maximum(d, 1e-300))
-            centre.append(np.arctan2(dy, dx))
-            half.append(np.arccos(np.clip(cos_h, -1.0, 1.0)) + np.where(cos_h <= -1.0, math.pi, 0.0))
-        xmin, xmax, ymin, ymax = self.bounds
-        walls = self.disks["walls"][i]
-        for reaches, dist, direction in zip(walls, (ci_x - xmin, xmax - ci_x, ci_y - ymin, ymax - ci_y), (math.pi, 0.0, -math.pi / 2, math.pi / 2)):
-            if reaches:
-                c = dist / Ri
-                centre.append(np.array([direction]))
-                half.append(np.array([math.pi * 2 if c <= -1.0 else math.acos(min(max(c, -1.0), 1.0))]))
-        if not centre:
-            return np.empty(0), np.empty(0)
-        centre_a, half_a = np.concatenate(centre), np.maximum(np.concatenate(half), PINCH_ANGLE)
-        return centre_a - half_a, centre_a + half_a
+        """Closed angle intervals (lo, hi) of circle i covered by another disk or outside B
+        (:func:`junctions.blocked_table`; a contact point is :data:`junctions.PINCH_HALF`
+        wide). A circle inside another disk or wholly outside B gets one interval covering
+        everything."""
+        lo, hi, _, start = self._blocked
+        return lo[start[i]:start[i + 1]], hi[start[i]:start[i + 1]]
 
     # -------------------------------------------------------------- expansion
-    def expand(self, u: int) -> None:
-        """Make everything the search needs before relaxing node u's edges."""
+    def expand(self, u: int, soon=None) -> None:
+        """Make everything the search needs before relaxing node u's edges.
+
+        ``soon``: when u's circle must be opened in a large world, a callable giving nodes the
+        search is likely to expand next (best first); the unopened circles among them are
+        opened in the same batch (up to :data:`BATCH` circles), since one opening costs
+        mostly fixed overhead."""
         if u == self.START:
             if not self.start_expanded:
                 self.start_expanded = True
@@ -342,8 +209,17 @@ class TangentGraph:
         if i >= 0 and not self._open_flags[i]:
             if self.n <= SMALL_WORLD:
                 self._open_small(i)
-            else:
-                self._open_circle(i)
+                return
+            batch = [i]
+            if soon is not None and BATCH > 1:
+                flags, circle = self._open_flags, self.circle
+                for v in soon():
+                    c = circle[v]
+                    if c >= 0 and not flags[c] and c not in batch:
+                        batch.append(c)
+                        if len(batch) == BATCH:
+                            break
+            self._open_circles(batch)
 
     def _hider_order(self, px: float, py: float, exclude: int):
         """Offsets, distances, N = d - R, F = d + R from point p to every disk (inf for
@@ -357,19 +233,6 @@ class TangentGraph:
         order = np.argsort(F, kind="stable")
         return dx, dy, d, N, F, order
 
-    def _wall_exit_intervals(self, px: float, py: float, D: float, shift: float) -> tuple[list[float], list[float]]:
-        """Angles psi - shift for which the point p + D (cos psi, sin psi) lies outside B."""
-        xmin, xmax, ymin, ymax = self.bounds
-        lo, hi = [], []
-        for dist, direction in ((px - xmin, math.pi), (xmax - px, 0.0), (py - ymin, -math.pi / 2), (ymax - py, math.pi / 2)):
-            a = dist / D
-            if a >= 1.0:
-                continue
-            w = math.pi if a <= -1.0 else math.acos(a)
-            lo.append(direction - shift - w + HIDE_MARGIN)
-            hi.append(direction - shift + w - HIDE_MARGIN)
-        return lo, hi
-
     def _expand_start(self) -> None:
         """Tangents from the start to every visible circle, and the direct start-goal segment."""
         qx, qy = self.x[0], self.y[0]
@@ -382,7 +245,7 @@ class TangentGraph:
         half = np.arcsin(np.clip(self.R / np.maximum(d, 1e-300), 0.0, 1.0))
 
         def intervals(hiders, D):
-            wl, wh = self._wall_exit_intervals(qx, qy, D, 0.0)
+            wl, wh = _wall_exit(qx, qy, D, 0.0, self.bounds)
             lo = np.concatenate((beta[hiders] - half[hiders] + HIDE_MARGIN, wl))
             hi = np.concatenate((beta[hiders] + half[hiders] - HIDE_MARGIN, wh))
             return [(lo, hi)]
@@ -406,15 +269,18 @@ class TangentGraph:
     def _free_segments(self, ax, ay, bx, by, own_a, own_b) -> np.ndarray:
         """(K,) bool: segment a-b is free of every disk but its own (-1: none), ends in B.
 
-        Free: |c_k - segment|^2 > R_k^2 (1 + GRAZE) for every other disk k. Small worlds
-        test every disk near the segments' source in one dense pass; large ones the disks of
-        the grid cells each segment crosses.
+        Free (see :func:`segment_slack`): farther than R_k - slack from every other disk k
+        (floats; tiny disks exactly), both ends in B within the slack, and meeting no junction
+        segment (:func:`junctions.junction_filter`, exact). Small worlds test every disk in
+        one dense pass; large ones the disks of the grid cells each segment crosses.
         """
         xmin, xmax, ymin, ymax = self.bounds
-        ok = (xmin <= bx) & (bx <= xmax) & (ymin <= by) & (by <= ymax) & (xmin <= ax) & (ax <= xmax) & (ymin <= ay) & (ay <= ymax)
+        sg = self.sigma
+        ok = (xmin - sg <= bx) & (bx <= xmax + sg) & (ymin - sg <= by) & (by <= ymax + sg) & (xmin - sg <= ax) & (ax <= xmax + sg) & (ymin - sg <= ay) & (ay <= ymax + sg)
         self.segment_tests += len(ax)
         if self.n == 0 or not ok.any():
             return ok
+        seg = disk = None
         if self.n > SMALL_WORLD and len(ax) * self.n > DENSE_PAIRS:
             rows = np.flatnonzero(ok)
             pairs = self._grid_set.near_segments(np.stack((ax[rows], ay[rows]), 1), np.stack((bx[rows], by[rows]), 1))
@@ -422,37 +288,60 @@ class TangentGraph:
                 seg, disk = pairs
                 disk = self._grid_set.source_index[disk]
                 seg = rows[seg]
-                fx, fy = ax[seg] - self.cx[disk], ay[seg] - self.cy[disk]
-                ddx, ddy = bx[seg] - ax[seg], by[seg] - ay[seg]
-                hit = (segment_offset_distance_sq(fx, fy, ddx, ddy) <= self._graze_sq[disk]) & (disk != own_a[seg]) & (disk != own_b[seg])
-                ok[seg[hit]] = False
-                return ok
-        near = np.arange(self.n)
-        kx, ky, kr2 = self.cx, self.cy, self._graze_sq
-        rows = max(1, DENSE_LIMIT // near.size)
-        for s in range(0, len(ax), rows):
-            sl = slice(s, s + rows)
-            fx = ax[sl, None] - kx[None, :]
-            fy = ay[sl, None] - ky[None, :]
-            ddx = (bx[sl] - ax[sl])[:, None]
-            ddy = (by[sl] - ay[sl])[:, None]
-            clear = segment_offset_distance_sq(fx, fy, ddx, ddy) - kr2[None, :]
-            own = (near[None, :] == own_a[sl, None]) | (near[None, :] == own_b[sl, None])
-            clear = np.where(own, np.inf, clear)
-            ok[sl] &= (clear > 0.0).all(axis=1)
+        if seg is None:  # every disk against every segment, in chunks of at most DENSE_LIMIT pairs
+            rows = np.flatnonzero(ok)
+            step = max(1, DENSE_LIMIT // self.n)
+            for s in range(step, len(rows), step):
+                self._free_segments_rows(ok, rows[s:s + step], ax, ay, bx, by, own_a, own_b)
+            rows = rows[:step]
+            seg, disk = expand_ranges(np.zeros(len(rows), dtype=np.int64), np.full(len(rows), self.n))
+            seg = rows[seg]
+        return self._free_pairs(ok, seg, disk, ax, ay, bx, by, own_a, own_b)
+
+    def _free_segments_rows(self, ok, rows, ax, ay, bx, by, own_a, own_b) -> None:
+        """:meth:`_free_pairs` of the segments ``rows`` against every disk (in place on ok)."""
+        seg, disk = expand_ranges(np.zeros(len(rows), dtype=np.int64), np.full(len(rows), self.n))
+        self._free_pairs(ok, rows[seg], disk, ax, ay, bx, by, own_a, own_b)
+
+    def _free_pairs(self, ok, seg, disk, ax, ay, bx, by, own_a, own_b) -> np.ndarray:
+        """The float test of the pairs (segment, disk) with the slack, tiny disks exactly,
+        then the junction tests (in place on ok, which is returned)."""
+        sg = self.sigma
+        mine = (disk != own_a[seg]) & (disk != own_b[seg])
+        seg, disk = seg[mine], disk[mine]
+        dx, dy = bx - ax, by - ay
+        hit = np.empty(len(seg), dtype=bool)
+        near = np.empty(len(seg), dtype=bool)
+        # in chunks: temporaries past a few hundred kB cost page faults (fresh allocations)
+        for c in range(0, len(seg), PAIR_CHUNK):
+            cs, cd = seg[c:c + PAIR_CHUNK], disk[c:c + PAIR_CHUNK]
+            D = segment_offset_distance_sq(ax[cs] - self.cx[cd], ay[cs] - self.cy[cd], dx[cs], dy[cs])
+            h = D <= self._hit_sq[cd]
+            hit[c:c + PAIR_CHUNK] = h
+            near[c:c + PAIR_CHUNK] = ~h & (D <= self._near_sq[cd])
+        if near.any():
+            tiny = near & self._tiny[disk]
+            for e in np.flatnonzero(tiny).tolist():
+                s, k = int(seg[e]), int(disk[e])
+                src = self.disks["source"][k]
+                o = self.world.obstacles[src]
+                if not exact_segment_clear(float(ax[s]), float(ay[s]), float(bx[s]), float(by[s]), float(o[0]), float(o[1]), float(o[2]), self.r):
+                    hit[e] = True
+            near &= ~hit
+        ok[seg[hit]] = False
+        junction_filter(ok, seg, disk, near, ax, ay, bx, by, own_a, own_b, self.junctions, sg)
         return ok
 
-    def _not_pinched(self, circles: np.ndarray, angles: np.ndarray) -> np.ndarray:
-        """(K,) bool: False where a tangent point lies within PINCH_ANGLE of a contact point."""
+    def _off_contact(self, circles: np.ndarray, xs: np.ndarray, ys: np.ndarray, angles: np.ndarray) -> np.ndarray:
+        """(K,) bool: False where a tangent point (x, y) on its circle lies exactly on a
+        contact point of that circle (decided by :meth:`junctions.Junctions.snapped_angles`)."""
         ok = np.ones(len(circles), dtype=bool)
-        if not self._pinch:
+        pinched = self.junctions.pinched
+        if not pinched:
             return ok
-        for k in range(len(circles)):
-            pinches = self._pinch.get(int(circles[k]))
-            if pinches:
-                for p in pinches:
-                    if abs((angles[k] - p + math.pi) % TWO_PI - math.pi) <= 2.0 * PINCH_ANGLE:
-                        ok[k] = False
+        for k in np.flatnonzero(np.isin(circles, pinched)).tolist():
+            _, keep = self.junctions.snapped_angles(int(circles[k]), [float(angles[k])], [float(xs[k])], [float(ys[k])])
+            ok[k] = keep[0]
         return ok
 
     def _test_and_add_point_segments(self, qx, qy, tx, ty, j, ang) -> None:
@@ -461,7 +350,7 @@ class TangentGraph:
             return
         m = len(tx)
         ok = self._free_segments(np.full(m, qx), np.full(m, qy), tx, ty, np.full(m, -1), j)
-        ok &= self._not_pinched(j, ang)
+        ok &= self._off_contact(j, tx, ty, ang)
         for k in np.flatnonzero(ok).tolist():
             jk = int(j[k])
             if jk < 0:
@@ -473,118 +362,9 @@ class TangentGraph:
             self.adjacency[self.START].append((v, length, None))
             self.segments.append((self.START, v))
 
-    def _row(self, i: int):
-        """For circle i against every disk k: direction beta to c_k, the outer and inner
-        tangent angles, the far / near sides of the hidden intervals, N_k and F_k (N_i = F_i
-        = inf). Small worlds compute all rows at once, the first time."""
-        if self.n <= SMALL_WORLD:
-            if self._rows is None:
-                self._rows = self._rows_of(np.arange(self.n))
-            return tuple(a[i] for a in self._rows)
-        return tuple(a[0] for a in self._rows_of(np.array([i])))
-
-    def _rows_of(self, rows: np.ndarray):
-        Ri = self.R[rows, None]
-        dx = self.cx[None, :] - self.cx[rows, None]
-        dy = self.cy[None, :] - self.cy[rows, None]
-        d = np.hypot(dx, dy)
-        safe = np.maximum(d, 1e-300)
-        beta = np.arctan2(dy, dx)
-        a_out = np.arccos(np.clip((Ri - self.R) / safe, -1.0, 1.0))
-        a_in = np.arccos(np.clip((Ri + self.R) / safe, -1.0, 1.0))
-        overlap = d < Ri + self.R
-        h = np.arccos(np.clip((Ri * Ri + d * d - self.R**2) / (2.0 * Ri * safe), -1.0, 1.0))
-        far_side = np.where(overlap, np.maximum(a_out, h), a_out)
-        near_side = np.where(overlap, -h, a_in)
-        N, F = d - self.R, d + self.R
-        N[np.arange(len(rows)), rows] = np.inf
-        F[np.arange(len(rows)), rows] = np.inf
-        return beta, a_out, a_in, far_side, near_side, N, F
-
     def _open_circle(self, i: int) -> None:
         """Tangents of circle i to the unopened circles and the goal, then its arcs."""
-        self.opened[i] = True
-        self._open_flags[i] = True
-        self.circles_opened += 1
-        ci_x, ci_y, Ri = float(self.cx[i]), float(self.cy[i]), float(self.R[i])
-        own_lo, own_hi = self.blocked_intervals(i)
-        if own_lo.size and (own_hi - own_lo).max() >= TWO_PI:
-            return  # no free point on this circle
-        beta, a_out, a_in, far_side, near_side, N, F = self._row(i)
-        others = self.n - 1
-        if self.n <= SMALL_WORLD:
-            Ds, unions, D = [], [], math.inf  # every candidate goes to the segment test
-        else:
-            order = np.argsort(F, kind="stable")
-            lo_plus, hi_plus = beta - far_side + HIDE_MARGIN, beta - near_side - HIDE_MARGIN
-            lo_minus, hi_minus = beta + near_side + HIDE_MARGIN, beta + far_side - HIDE_MARGIN
-
-            def intervals(hiders, D):
-                phi = math.atan2(math.sqrt(max(D * D - Ri * Ri, 0.0)), Ri)
-                out = []
-                for sign, lo, hi in ((1.0, lo_plus, hi_plus), (-1.0, lo_minus, hi_minus)):
-                    wl, wh = self._wall_exit_intervals(ci_x, ci_y, D, sign * phi)
-                    out.append((np.concatenate((lo[hiders], wl, own_lo)), np.concatenate((hi[hiders], wh, own_hi))))
-                return out
-
-            Ds, unions = staged_unions(order, F, others, intervals)
-            D = Ds[-1] if Ds and unions[-1].covers else math.inf
-        candidates = np.flatnonzero((N <= D) & ~self.opened)
-        candidates = candidates[candidates != i]
-        # Outer tangents of every candidate, inner ones of those apart from circle i (exact).
-        s, e = self.disks["nb_start"][i], self.disks["nb_start"][i + 1]
-        apart = np.ones(self.n, dtype=bool)
-        apart[self.disks["nb_item"][s:e]] = False
-        inner = candidates[apart[candidates]]
-        j = np.concatenate((candidates, candidates, inner, inner, [-1, -1]))
-        gx, gy = self.goal
-        gd = math.hypot(gx - ci_x, gy - ci_y)
-        gb = math.atan2(gy - ci_y, gx - ci_x)
-        ga = math.acos(min(1.0, Ri / gd)) if gd > 0 else 0.0
-        nc, ni = len(candidates), len(inner)
-        # alpha (tangent point angle on i) and family sign (+1: alpha = beta - A)
-        alpha = np.concatenate((beta[candidates] - a_out[candidates], beta[candidates] + a_out[candidates], beta[inner] - a_in[inner], beta[inner] + a_in[inner], [gb - ga, gb + ga]))
-        family = np.concatenate((np.ones(nc), -np.ones(nc), np.ones(ni), -np.ones(ni), [1.0, -1.0]))
-        outer_kind = np.concatenate((np.ones(2 * nc, dtype=bool), np.zeros(2 * ni + 2, dtype=bool)))
-        target_near = np.concatenate((N[candidates], N[candidates], N[inner], N[inner], [gd, gd]))
-        # hidden by the disks wholly nearer than the target (family 0: +, 1: -)
-        keep = ~in_intervals(alpha, own_lo, own_hi)
-        if Ds:
-            keep &= ~staged_hidden(alpha, target_near, (family < 0).astype(np.int64), Ds, unions)
-        if gd <= Ri:
-            keep[-2:] = False
-        j, alpha, outer_kind = j[keep], alpha[keep], outer_kind[keep]
-        ux, uy = np.cos(alpha), np.sin(alpha)
-        ax = ci_x + Ri * ux
-        ay = ci_y + Ri * uy
-        jj = np.maximum(j, 0)
-        Rj = np.where(j >= 0, self.R[jj], 0.0)
-        side = np.where(outer_kind, 1.0, -1.0)
-        bx = np.where(j >= 0, self.cx[jj] + side * Rj * ux, gx)
-        by = np.where(j >= 0, self.cy[jj] + side * Rj * uy, gy)
-        ok = self._free_segments(ax, ay, bx, by, np.full(len(j), i), j)
-        ok &= self._not_pinched(np.full(len(j), i), alpha)
-        angle_j = np.arctan2(by - self.cy[jj], bx - self.cx[jj])
-        ok &= np.where(j >= 0, self._not_pinched(jj, angle_j), True)
-        mine = self.circle_nodes.setdefault(i, [])
-        idx = np.flatnonzero(ok)
-        if idx.size:
-            ax_l, ay_l, bx_l, by_l = ax[idx].tolist(), ay[idx].tolist(), bx[idx].tolist(), by[idx].tolist()
-            al_l, aj_l, j_l = alpha[idx].tolist(), angle_j[idx].tolist(), j[idx].tolist()
-            first = self._add_nodes(ax_l, ay_l, [i] * len(idx), al_l)
-            for k in range(len(idx)):
-                u = first + k
-                mine.append(u)
-                jk = j_l[k]
-                if jk < 0:
-                    v = self.GOAL
-                else:
-                    v = self._add_nodes([bx_l[k]], [by_l[k]], [jk], [aj_l[k]])
-                    self.circle_nodes.setdefault(jk, []).append(v)
-                    self.adjacency[v].append((u, math.hypot(bx_l[k] - ax_l[k], by_l[k] - ay_l[k]), None))
-                self.adjacency[u].append((v, math.hypot(bx_l[k] - ax_l[k], by_l[k] - ay_l[k]), None))
-                self.segments.append((u, v))
-        self._make_arcs(i, own_lo, own_hi)
+        self._open_circles([i])
 
     def _make_arcs(self, i: int, own_lo: np.ndarray, own_hi: np.ndarray) -> None:
         """Arcs between angularly consecutive nodes of circle i that meet no blocked interval."""
@@ -597,12 +377,19 @@ class TangentGraph:
         ang = ang[order]
         start = ang
         end = np.append(ang[1:], ang[0] + TWO_PI)
+        test, span = start, end - start
+        if self.junctions.contacts(i):
+            # nodes next to a contact point: on their exact side of it, for the arc tests
+            ids = [nodes[k] for k in order.tolist()]
+            snapped, _ = self.junctions.snapped_angles(i, start.tolist(), [self.x[u] for u in ids], [self.y[u] for u in ids])
+            shift = (np.array(snapped) - start + math.pi) % TWO_PI - math.pi
+            test, span = start + shift, span + np.append(shift[1:], shift[:1]) - shift
         if own_lo.size:
             width = own_hi - own_lo
             lo = mod2pi(own_lo)
             # An arc (s, e) meets [lo, hi] iff s lies in it or it starts inside (s, e] (mod 2 pi).
-            s_in = mod2pi(start[:, None] - lo[None, :]) <= width[None, :]
-            starts_inside = mod2pi(lo[None, :] - start[:, None]) <= (end - start)[:, None]
+            s_in = mod2pi(test[:, None] - lo[None, :]) <= width[None, :]
+            starts_inside = mod2pi(lo[None, :] - test[:, None]) <= span[:, None]
             free = ~(s_in | starts_inside).any(axis=1)
         else:
             free = np.ones(len(start), dtype=bool)
@@ -620,7 +407,7 @@ class TangentGraph:
         pass (:func:`small_world_tangents.small_world_tables`); tangent points become nodes
         2, 3, ... in order of (circle, angle), and opening a circle then only writes its
         nodes' adjacency lists from the tables."""
-        tables = small_world_tables(self.cx, self.cy, self.R, self.bounds, self.disks, self._pinch, self._graze_sq, (self.x[0], self.y[0]), self.goal)
+        tables = small_world_tables(self, (self.x[0], self.y[0]), self.goal)
         self.segment_tests += tables.segment_tests
         # in place: the search holds these lists
         self.x.extend(tables.x)
